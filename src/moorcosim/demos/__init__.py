@@ -1,0 +1,1 @@
+"""Small self-contained demonstrations (the main job until the coupled runner exists)."""

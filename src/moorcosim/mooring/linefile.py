@@ -1,0 +1,474 @@
+"""The line file: a TOML (or JSON) description of one mooring line, and its validation.
+
+The keys are a contract with other tools (issue "Mooring-line physics"); see docs/mooring.md
+for the full schema. Units are SI; the earth frame has z up with 0 at the still-water level
+and a flat seabed at z = -depth.
+
+Every validation error is an :class:`moorcosim.errors.InputError` naming the key, the value and
+what is allowed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import tomllib
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from ..constants import GRAVITY, RHO_STEEL, RHO_WATER
+from ..errors import InputError
+from .seabed import SOILS, Soil
+
+# Thesis 3.5.1 (Nakajima et al.): drag and added-mass coefficients of chain.
+DEFAULT_CDN = 2.18
+DEFAULT_CDT = 0.17
+DEFAULT_CAN = 1.98
+DEFAULT_CAT = 0.20
+
+
+@dataclass(frozen=True)
+class Segment:
+    """One homogeneous segment of line (listed from the anchor up to the fairlead)."""
+
+    length: float  # m, unstretched
+    mass_per_length: float  # kg/m in air
+    diameter: float  # m, nominal: drag and added-mass reference
+    EA: float  # N, axial stiffness
+    elements: int
+    density: float = RHO_STEEL  # kg/m3 of the line material (for its buoyancy)
+    Cdn: float = DEFAULT_CDN
+    Cdt: float = DEFAULT_CDT
+    Can: float = DEFAULT_CAN
+    Cat: float = DEFAULT_CAT
+    name: str = ""
+
+    @property
+    def area(self) -> float:
+        """Nominal cross-section pi*D^2/4 (m^2): drag, added mass and E -> EA."""
+        return math.pi * self.diameter**2 / 4.0
+
+    def weight_in_water(self, rho_water: float = RHO_WATER) -> float:
+        """Submerged weight per unit length w (N/m): m*g*(1 - rho_w/rho_material)."""
+        return self.mass_per_length * GRAVITY * (1.0 - rho_water / self.density)
+
+    @property
+    def element_length(self) -> float:
+        return self.length / self.elements
+
+
+@dataclass(frozen=True)
+class Joint:
+    """A clump weight or buoy at the joint after segment ``after_segment`` (1-based)."""
+
+    after_segment: int
+    mass: float  # kg in air
+    volume: float = 0.0  # m3 displaced
+    Ca: float = 1.0  # added-mass coefficient on the displaced volume (isotropic)
+    CdA: float = 0.0  # m2, isotropic drag coefficient times area
+
+    def weight_in_water(self, rho_water: float = RHO_WATER) -> float:
+        """Net downward force (N); negative for a buoy."""
+        return (self.mass - rho_water * self.volume) * GRAVITY
+
+
+@dataclass(frozen=True)
+class Anchor:
+    x: float | None  # m, earth frame; None when solved from [pretension]
+    y: float | None
+    mass: float  # kg in air
+    fixed: bool = True
+    added_mass: float | None = None  # kg; default rho_w * mass / rho_steel (Ca = 1)
+    damping: float = 0.0  # N s/m, D_A of eq. 3.48 (thesis gives no value)
+
+    def weight_in_water(self, rho_water: float = RHO_WATER) -> float:
+        return self.mass * GRAVITY * (1.0 - rho_water / RHO_STEEL)
+
+    def effective_added_mass(self, rho_water: float = RHO_WATER) -> float:
+        if self.added_mass is not None:
+            return self.added_mass
+        return rho_water * self.mass / RHO_STEEL
+
+
+@dataclass(frozen=True)
+class Pretension:
+    horizontal: float  # N, horizontal fairlead tension at the initial position
+    bearing_deg: float  # direction from fairlead to anchor, from +x counter-clockwise
+
+
+@dataclass(frozen=True)
+class Solver:
+    tolerance: float = 1e-9  # relative length residual of every element constraint (eq. 3.39)
+    position_tolerance: float = 1e-6  # m, fixed point on the geometry-dependent coefficients
+    max_iterations: int = 60  # Newton iterations per time step, all passes together
+    allow_compression: bool = False  # True: elements may carry compression (thesis rods)
+
+
+@dataclass(frozen=True)
+class LineDefinition:
+    """A validated line: geometry, components, seabed, solver settings."""
+
+    depth: float
+    anchor: Anchor
+    soil: Soil
+    segments: tuple[Segment, ...]
+    joints: tuple[Joint, ...] = ()
+    fairlead: tuple[float, float, float] | None = None
+    pretension: Pretension | None = None
+    solver: Solver = field(default_factory=Solver)
+    water_density: float = RHO_WATER
+    name: str = ""
+    source: str = ""
+
+    @property
+    def total_length(self) -> float:
+        return sum(s.length for s in self.segments)
+
+    @property
+    def n_elements(self) -> int:
+        return sum(s.elements for s in self.segments)
+
+    def joint_after(self, segment_index: int) -> Joint | None:
+        """The joint after 0-based segment ``segment_index``, if any."""
+        for j in self.joints:
+            if j.after_segment == segment_index + 1:
+                return j
+        return None
+
+    def with_fairlead(self, x: float, y: float, z: float) -> LineDefinition:
+        """The same line with another initial fairlead position (validated again)."""
+        new = replace(self, fairlead=(float(x), float(y), float(z)))
+        _check_geometry(new)
+        return new
+
+    def with_anchor(self, x: float, y: float) -> LineDefinition:
+        new = replace(self, anchor=replace(self.anchor, x=float(x), y=float(y)), pretension=None)
+        _check_geometry(new)
+        return new
+
+
+# ----------------------------------------------------------------------------------- parsing
+_TOP_KEYS = {"depth", "anchor", "seabed", "fairlead", "pretension", "segments", "joints",
+             "solver", "water_density", "name", "description"}
+_ANCHOR_KEYS = {"x", "y", "z", "mass", "fixed", "added_mass", "damping"}
+_SEABED_KEYS = {"soil", "lambda_a", "lambda_c", "friction_velocity"}
+_FAIRLEAD_KEYS = {"x", "y", "z"}
+_PRETENSION_KEYS = {"horizontal", "bearing_deg"}
+_SEGMENT_KEYS = {"length", "mass_per_length", "diameter", "EA", "E", "elements", "density",
+                 "Cdn", "Cdt", "Can", "Cat", "name"}
+_JOINT_KEYS = {"after_segment", "mass", "volume", "Ca", "CdA"}
+_SOLVER_KEYS = {"tolerance", "position_tolerance", "max_iterations", "allow_compression"}
+
+
+class _Reader:
+    """Reads typed values out of a parsed table, raising InputError with dotted keys."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, key: str, value: object, allowed: str) -> InputError:
+        return InputError(key, value, allowed, self.source)
+
+    def table(self, data: dict, key: str, allowed_keys: set[str], required: bool) -> dict | None:
+        if key not in data:
+            if required:
+                raise self.fail(key, None, "this table is required")
+            return None
+        value = data[key]
+        if not isinstance(value, dict):
+            raise self.fail(key, value, "must be a table")
+        self.no_unknown(value, allowed_keys, key)
+        return value
+
+    def no_unknown(self, table: dict, allowed: set[str], prefix: str) -> None:
+        for k in table:
+            if k not in allowed:
+                name = f"{prefix}.{k}" if prefix else k
+                raise self.fail(name, table[k], f"unknown key; allowed: {', '.join(sorted(allowed))}")
+
+    def number(self, table: dict, key: str, prefix: str, *, default: Any = ..., positive=False,
+               nonnegative=False) -> float | None:
+        name = f"{prefix}.{key}" if prefix else key
+        if key not in table:
+            if default is ...:
+                raise self.fail(name, None, "is required")
+            return default
+        v = table[key]
+        if isinstance(v, bool) or not isinstance(v, int | float):
+            raise self.fail(name, v, "must be a number")
+        v = float(v)
+        if not math.isfinite(v):
+            raise self.fail(name, v, "must be finite")
+        if positive and v <= 0.0:
+            raise self.fail(name, v, "must be > 0")
+        if nonnegative and v < 0.0:
+            raise self.fail(name, v, "must be >= 0")
+        return v
+
+    def integer(self, table: dict, key: str, prefix: str, *, default: Any = ..., minimum=None):
+        name = f"{prefix}.{key}" if prefix else key
+        if key not in table:
+            if default is ...:
+                raise self.fail(name, None, "is required")
+            return default
+        v = table[key]
+        if isinstance(v, bool) or not isinstance(v, int):
+            if isinstance(v, float) and v.is_integer():
+                v = int(v)
+            else:
+                raise self.fail(name, v, "must be a whole number")
+        if minimum is not None and v < minimum:
+            raise self.fail(name, v, f"must be >= {minimum}")
+        return v
+
+    def boolean(self, table: dict, key: str, prefix: str, default: bool) -> bool:
+        name = f"{prefix}.{key}"
+        v = table.get(key, default)
+        if not isinstance(v, bool):
+            raise self.fail(name, v, "must be true or false")
+        return v
+
+    def string(self, table: dict, key: str, prefix: str, default: str = "") -> str:
+        name = f"{prefix}.{key}" if prefix else key
+        v = table.get(key, default)
+        if not isinstance(v, str):
+            raise self.fail(name, v, "must be a string")
+        return v
+
+
+def parse_text(text: str, source: str = "<text>") -> dict:
+    """Parse TOML, or JSON when the text starts with '{'."""
+    stripped = text.lstrip()
+    try:
+        if stripped.startswith("{"):
+            data = json.loads(text)
+        else:
+            data = tomllib.loads(text)
+    except (tomllib.TOMLDecodeError, json.JSONDecodeError) as exc:
+        raise InputError("<file>", source, f"is not valid TOML or JSON: {exc}") from exc
+    if not isinstance(data, dict):
+        raise InputError("<file>", source, "must hold a table at the top level")
+    return data
+
+
+def load_line(path_or_text: str | Path, *, fairlead: tuple[float, float, float] | None = None
+              ) -> LineDefinition:
+    """Load and validate a line file.
+
+    ``path_or_text`` is a path to a ``.toml``/``.json`` file, or the text of one (anything
+    containing a newline or starting with '{' is taken as text). ``fairlead`` overrides the
+    file's ``[fairlead]`` (the FMU passes its input start values here).
+    """
+    if isinstance(path_or_text, Path) or ("\n" not in str(path_or_text)
+                                          and not str(path_or_text).lstrip().startswith("{")):
+        path = Path(path_or_text)
+        try:
+            text = path.read_text()
+        except OSError as exc:
+            raise InputError("line_file", str(path), f"cannot be read: {exc.strerror}") from exc
+        source = str(path)
+    else:
+        text = str(path_or_text)
+        source = "<line text>"
+    return line_from_dict(parse_text(text, source), source=source, fairlead=fairlead)
+
+
+def line_from_dict(data: dict, *, source: str = "<dict>",
+                   fairlead: tuple[float, float, float] | None = None) -> LineDefinition:
+    """Validate a parsed line file (see :func:`load_line`)."""
+    r = _Reader(source)
+    r.no_unknown(data, _TOP_KEYS, "")
+    depth = r.number(data, "depth", "", positive=True)
+    rho_w = r.number(data, "water_density", "", default=RHO_WATER, positive=True)
+
+    # segments
+    segs_raw = data.get("segments")
+    if not isinstance(segs_raw, list) or not segs_raw:
+        raise r.fail("segments", segs_raw, "must be a non-empty array of tables [[segments]]")
+    segments = []
+    for i, s in enumerate(segs_raw, start=1):
+        p = f"segments[{i}]"
+        if not isinstance(s, dict):
+            raise r.fail(p, s, "must be a table")
+        r.no_unknown(s, _SEGMENT_KEYS, p)
+        length = r.number(s, "length", p, positive=True)
+        mpl = r.number(s, "mass_per_length", p, positive=True)
+        diam = r.number(s, "diameter", p, positive=True)
+        elements = r.integer(s, "elements", p, minimum=1)
+        dens = r.number(s, "density", p, default=RHO_STEEL, positive=True)
+        area = math.pi * diam**2 / 4.0
+        if "EA" in s and "E" in s:
+            raise r.fail(f"{p}.E", s["E"], "give either EA or E, not both")
+        if "EA" in s:
+            EA = r.number(s, "EA", p, positive=True)
+        elif "E" in s:
+            EA = r.number(s, "E", p, positive=True) * area
+        else:
+            raise r.fail(f"{p}.EA", None, "is required (or E in Pa, with area pi*diameter^2/4)")
+        coeffs = {c: r.number(s, c, p, default=d, nonnegative=True)
+                  for c, d in (("Cdn", DEFAULT_CDN), ("Cdt", DEFAULT_CDT),
+                               ("Can", DEFAULT_CAN), ("Cat", DEFAULT_CAT))}
+        segments.append(Segment(length=length, mass_per_length=mpl, diameter=diam, EA=EA,
+                                elements=elements, density=dens, name=r.string(s, "name", p),
+                                **coeffs))
+
+    # joints
+    joints_raw = data.get("joints", [])
+    if not isinstance(joints_raw, list):
+        raise r.fail("joints", joints_raw, "must be an array of tables [[joints]]")
+    joints = []
+    seen = set()
+    for i, jt in enumerate(joints_raw, start=1):
+        p = f"joints[{i}]"
+        if not isinstance(jt, dict):
+            raise r.fail(p, jt, "must be a table")
+        r.no_unknown(jt, _JOINT_KEYS, p)
+        after = r.integer(jt, "after_segment", p)
+        if not 1 <= after <= len(segments) - 1:
+            raise r.fail(f"{p}.after_segment", after,
+                         f"must name a joint between two segments: 1 to {len(segments) - 1}"
+                         if len(segments) > 1 else "a single-segment line has no joints")
+        if after in seen:
+            raise r.fail(f"{p}.after_segment", after, "each joint may be given once")
+        seen.add(after)
+        joints.append(Joint(after_segment=after,
+                            mass=r.number(jt, "mass", p, positive=True),
+                            volume=r.number(jt, "volume", p, default=0.0, nonnegative=True),
+                            Ca=r.number(jt, "Ca", p, default=1.0, nonnegative=True),
+                            CdA=r.number(jt, "CdA", p, default=0.0, nonnegative=True)))
+    joints.sort(key=lambda j: j.after_segment)
+
+    # anchor
+    a = r.table(data, "anchor", _ANCHOR_KEYS, required=True)
+    ax = r.number(a, "x", "anchor", default=None)
+    ay = r.number(a, "y", "anchor", default=None)
+    if (ax is None) != (ay is None):
+        raise r.fail("anchor.x" if ax is None else "anchor.y", None,
+                     "give both anchor.x and anchor.y, or neither (with [pretension])")
+    if "z" in a:
+        az = r.number(a, "z", "anchor")
+        if abs(az + depth) > 1e-6 * max(1.0, depth):
+            where = "above" if az > -depth else "below"
+            raise r.fail("anchor.z", az, f"the anchor is {where} the seabed: must equal "
+                                         f"-depth = {-depth}")
+    anchor = Anchor(x=ax, y=ay, mass=r.number(a, "mass", "anchor", positive=True),
+                    fixed=r.boolean(a, "fixed", "anchor", True),
+                    added_mass=r.number(a, "added_mass", "anchor", default=None,
+                                        nonnegative=True),
+                    damping=r.number(a, "damping", "anchor", default=0.0, nonnegative=True))
+
+    # seabed
+    sb = r.table(data, "seabed", _SEABED_KEYS, required=False) or {}
+    vf = r.number(sb, "friction_velocity", "seabed", default=1.0, positive=True)
+    if "soil" in sb:
+        name = r.string(sb, "soil", "seabed")
+        if name not in SOILS:
+            raise r.fail("seabed.soil", name, f"unknown soil; allowed: {', '.join(SOILS)}, or "
+                                              "give lambda_a and lambda_c")
+        if "lambda_a" in sb or "lambda_c" in sb:
+            raise r.fail("seabed.soil", name, "give either soil or lambda_a/lambda_c, not both")
+        base = SOILS[name]
+        soil = Soil(name, base.lambda_a, base.lambda_c, vf)
+    elif "lambda_a" in sb or "lambda_c" in sb:
+        soil = Soil("custom", r.number(sb, "lambda_a", "seabed", nonnegative=True),
+                    r.number(sb, "lambda_c", "seabed", nonnegative=True), vf)
+    else:
+        base = SOILS["sand"]
+        soil = Soil("sand", base.lambda_a, base.lambda_c, vf)
+
+    # fairlead
+    fl = r.table(data, "fairlead", _FAIRLEAD_KEYS, required=False)
+    fair = None
+    if fl is not None:
+        fair = tuple(r.number(fl, k, "fairlead") for k in ("x", "y", "z"))
+    if fairlead is not None:
+        fair = tuple(float(v) for v in fairlead)
+        for k, v in zip("xyz", fair, strict=True):
+            if not math.isfinite(v):
+                raise r.fail(f"fairlead.{k}", v, "must be finite")
+
+    # pretension
+    pt = r.table(data, "pretension", _PRETENSION_KEYS, required=False)
+    pre = None
+    if pt is not None:
+        pre = Pretension(horizontal=r.number(pt, "horizontal", "pretension", positive=True),
+                         bearing_deg=r.number(pt, "bearing_deg", "pretension"))
+        if ax is not None:
+            raise r.fail("pretension", pt, "give either anchor x/y or [pretension], not both")
+    elif ax is None:
+        raise r.fail("anchor.x", None, "is required unless [pretension] is given")
+
+    # solver
+    so = r.table(data, "solver", _SOLVER_KEYS, required=False) or {}
+    solver = Solver(tolerance=r.number(so, "tolerance", "solver", default=1e-9, positive=True),
+                    position_tolerance=r.number(so, "position_tolerance", "solver",
+                                                default=1e-6, positive=True),
+                    max_iterations=r.integer(so, "max_iterations", "solver", default=60,
+                                             minimum=2),
+                    allow_compression=r.boolean(so, "allow_compression", "solver", False))
+
+    line = LineDefinition(depth=depth, anchor=anchor, soil=soil, segments=tuple(segments),
+                          joints=tuple(joints), fairlead=fair, pretension=pre, solver=solver,
+                          water_density=rho_w, name=r.string(data, "name", ""), source=source)
+    _check_geometry(line)
+    return line
+
+
+def _check_geometry(line: LineDefinition) -> None:
+    """Fairlead within the water column; the line long enough to reach it."""
+    src = line.source
+    if line.fairlead is None:
+        raise InputError("fairlead", None, "is required (a [fairlead] table or the FMU's "
+                                           "fairlead input start values)", src)
+    fx, fy, fz = line.fairlead
+    if fz > 0.0:
+        raise InputError("fairlead.z", fz, "the fairlead is above the surface: must be <= 0", src)
+    if fz <= -line.depth:
+        raise InputError("fairlead.z", fz, f"the fairlead is at or below the seabed: must be > "
+                                           f"-depth = {-line.depth}", src)
+    if line.anchor.x is not None:
+        dist = math.sqrt((fx - line.anchor.x) ** 2 + (fy - line.anchor.y) ** 2
+                         + (fz + line.depth) ** 2)
+        if line.total_length <= dist:
+            raise InputError("segments", f"total length {line.total_length:.3f} m",
+                             f"the line is too short to reach the fairlead even fully stretched:"
+                             f" the anchor-fairlead distance is {dist:.3f} m", src)
+
+
+def line_to_dict(line: LineDefinition) -> dict:
+    """The inverse of :func:`line_from_dict` (for writing a line file back)."""
+    d: dict[str, Any] = {"depth": line.depth}
+    if line.name:
+        d["name"] = line.name
+    if line.water_density != RHO_WATER:
+        d["water_density"] = line.water_density
+    a: dict[str, Any] = {"mass": line.anchor.mass, "fixed": line.anchor.fixed}
+    if line.anchor.x is not None:
+        a["x"], a["y"] = line.anchor.x, line.anchor.y
+    if line.anchor.added_mass is not None:
+        a["added_mass"] = line.anchor.added_mass
+    if line.anchor.damping:
+        a["damping"] = line.anchor.damping
+    d["anchor"] = a
+    if line.soil.name in SOILS:
+        d["seabed"] = {"soil": line.soil.name}
+    else:
+        d["seabed"] = {"lambda_a": line.soil.lambda_a, "lambda_c": line.soil.lambda_c}
+    d["seabed"]["friction_velocity"] = line.soil.friction_velocity
+    if line.fairlead is not None:
+        d["fairlead"] = dict(zip("xyz", line.fairlead, strict=True))
+    if line.pretension is not None:
+        d["pretension"] = {"horizontal": line.pretension.horizontal,
+                           "bearing_deg": line.pretension.bearing_deg}
+    d["segments"] = [{k: getattr(s, k) for k in ("length", "mass_per_length", "diameter", "EA",
+                                                 "elements", "density", "Cdn", "Cdt", "Can",
+                                                 "Cat")} for s in line.segments]
+    if line.joints:
+        d["joints"] = [{k: getattr(j, k) for k in ("after_segment", "mass", "volume", "Ca",
+                                                   "CdA")} for j in line.joints]
+    d["solver"] = {"tolerance": line.solver.tolerance,
+                   "position_tolerance": line.solver.position_tolerance,
+                   "max_iterations": line.solver.max_iterations,
+                   "allow_compression": line.solver.allow_compression}
+    return d

@@ -1,0 +1,137 @@
+"""Static equilibrium of the lumped-mass line: the initial state of the dynamics (thesis 3.2.2,
+4.3.5).
+
+With no current and a frictionless seabed every element carries the same horizontal tension
+H, and the vertical tension of element j is the weight of the suspended nodes below it plus the
+vertical pull at the anchor (eq. 3.1: T_j sin(gamma_j) = sum of the node weights, T_j
+cos(gamma_j) = T_1 cos(gamma_1)). Element lengths stretch by T_j/EA (eq. 3.3) and the node
+positions follow by summation (eq. 3.4). The thesis finds T_1 and W_1 by the fixed-point
+iteration of eq. 3.5-3.6 on the touchdown node; here the same two unknowns (H and the vertical
+tension of the top element) are found by the bracketing solver used for the continuous
+catenary (:mod:`.catenary`), walking down from the fairlead: where the vertical tension would
+become negative below node j, node j is the touchdown node, resting on the seabed with reaction
+W_j - V_j >= 0, and the elements below lie flat. This finds the exact discrete equilibrium, so
+a line started from it stays at rest (tested).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from .catenary import CatenaryError
+from .mesh import EP_EA, EP_L0, NP_WEIGHT, LineMesh
+
+
+@dataclass(frozen=True)
+class LumpedStatics:
+    positions: np.ndarray  # (n_nodes, 3), earth frame
+    tensions: np.ndarray  # (n_elements,) N
+    on_seabed: np.ndarray  # (n_nodes,) bool: nodes resting on the seabed (anchor included)
+    H: float
+    V_top: float  # vertical tension of the top element, N
+
+
+def _walk(mesh: LineMesh, H: float, Vtop: float) -> tuple[np.ndarray, int]:
+    """Vertical tension of every element for (H, V_top); index of the touchdown node (-1: none).
+
+    Elements below the touchdown node carry V = 0.
+    """
+    ne = mesh.n_elements
+    W = mesh.node[:, NP_WEIGHT]
+    V = np.zeros(ne)
+    V[ne - 1] = Vtop
+    td = -1
+    for e in range(ne - 1, 0, -1):
+        below = V[e] - W[e]
+        if below <= 0.0:
+            td = e
+            break
+        V[e - 1] = below
+    if td > 0:
+        if np.any(W[1:td] < 0.0):
+            raise CatenaryError("statics", "a buoy on the laid part",
+                                "would lift it (a mid-water arch): not supported")
+    elif V[0] <= 0.0:
+        td = 0
+    return V, td
+
+
+def _extent(mesh: LineMesh, H: float, Vtop: float) -> tuple[float, float]:
+    V, _ = _walk(mesh, H, Vtop)
+    l0 = mesh.elem[:, EP_L0]
+    EA = mesh.elem[:, EP_EA]
+    T = np.sqrt(H * H + V * V)
+    stretched = l0 * (1.0 + T / EA)
+    return float(np.sum(stretched * H / T)), float(np.sum(stretched * V / T))
+
+
+def _vtop_for_height(mesh: LineMesh, H: float, Z: float) -> float:
+    hi = max(float(np.sum(np.abs(mesh.node[:, NP_WEIGHT]))), 1.0)
+    while _extent(mesh, H, hi)[1] <= Z:
+        hi *= 2.0
+        if hi > 1e20:
+            raise CatenaryError("fairlead height", Z, "cannot be reached by this line")
+    return brentq(lambda v: _extent(mesh, H, v)[1] - Z, 0.0, hi, xtol=1e-12 * hi,
+                  rtol=4 * np.finfo(float).eps, maxiter=500)
+
+
+def solve_lumped_statics(mesh: LineMesh, anchor: np.ndarray, fairlead: np.ndarray,
+                         H_guess: float | None = None) -> LumpedStatics:
+    """Discrete static equilibrium with the anchor (on the seabed) and fairlead given."""
+    anchor = np.asarray(anchor, dtype=float)
+    fairlead = np.asarray(fairlead, dtype=float)
+    dh = fairlead[:2] - anchor[:2]
+    X = float(np.hypot(*dh))
+    Z = float(fairlead[2] - anchor[2])
+    if X <= 0.0 or Z <= 0.0:
+        raise CatenaryError("fairlead offset", (X, Z), "must be above and away from the anchor")
+    e_h = dh / X
+
+    def x_of_h(H: float) -> float:
+        return _extent(mesh, H, _vtop_for_height(mesh, H, Z))[0] - X
+
+    scale = max(float(np.sum(np.abs(mesh.node[:, NP_WEIGHT]))), 1.0)
+    if H_guess is not None and H_guess > 0.0:
+        lo, hi = 0.5 * H_guess, 2.0 * H_guess
+        while x_of_h(lo) > 0.0 and lo > 1e-9 * scale:
+            lo *= 0.25
+    else:
+        lo, hi = 1e-9 * scale, scale
+    if x_of_h(lo) > 0.0:
+        raise CatenaryError("anchor-fairlead distance", X,
+                            "the line is slack: the fairlead is closer to the anchor than the "
+                            "line can lie straight on the seabed")
+    h_max = 10.0 * float(np.max(mesh.elem[:, EP_EA]))
+    while x_of_h(hi) <= 0.0:
+        hi *= 2.0
+        if hi > h_max:
+            raise CatenaryError("anchor-fairlead distance", math.hypot(X, Z),
+                                "the line cannot reach the fairlead")
+    H = brentq(x_of_h, lo, hi, xtol=1e-13 * hi, rtol=4 * np.finfo(float).eps, maxiter=500)
+    Vtop = _vtop_for_height(mesh, H, Z)
+    V, td = _walk(mesh, H, Vtop)
+
+    l0 = mesh.elem[:, EP_L0]
+    EA = mesh.elem[:, EP_EA]
+    T = np.sqrt(H * H + V * V)
+    stretched = l0 * (1.0 + T / EA)
+    dx = stretched * H / T
+    dz = stretched * V / T
+    nn = mesh.n_nodes
+    pos = np.empty((nn, 3))
+    pos[0] = anchor
+    s_h = np.concatenate(([0.0], np.cumsum(dx)))
+    s_z = np.concatenate(([0.0], np.cumsum(dz)))
+    pos[:, 0] = anchor[0] + e_h[0] * s_h
+    pos[:, 1] = anchor[1] + e_h[1] * s_h
+    pos[:, 2] = anchor[2] + s_z
+    on_seabed = np.zeros(nn, dtype=bool)
+    if td >= 0:
+        on_seabed[: td + 1] = True
+        pos[: td + 1, 2] = anchor[2]
+    pos[-1] = fairlead  # closes the root-finder residual (~1e-12 m)
+    return LumpedStatics(positions=pos, tensions=T, on_seabed=on_seabed, H=H, V_top=Vtop)
