@@ -172,8 +172,13 @@ def _piece_extent(s: float, w: float, EA: float, H: float, V_lo: float, laid: bo
     return dx, dz
 
 
-def _pieces(line: CatenaryLine, H: float, VF: float) -> tuple[list[Piece], float]:
-    """Walk down from the fairlead (see the module docstring); returns pieces and V_anchor."""
+def _pieces(line: CatenaryLine, H: float, VF: float, strict: bool = False
+            ) -> tuple[list[Piece], float]:
+    """Walk down from the fairlead (see the module docstring); returns pieces and V_anchor.
+
+    With ``strict`` False (inside the root finders) a buoy on the laid part is tolerated, so
+    that the search sees a continuous function; the solution itself is checked strictly.
+    """
     n = len(line.lengths)
     starts = np.concatenate(([0.0], np.cumsum(line.lengths)))
     pieces: list[Piece] = []
@@ -211,11 +216,11 @@ def _pieces(line: CatenaryLine, H: float, VF: float) -> tuple[list[Piece], float
             lo = starts[i]
             hi = min(starts[i + 1], td_s)
             if hi > lo:
-                if line.w[i] < 0.0:
+                if strict and line.w[i] < 0.0:
                     raise CatenaryError("statics", f"segment {i + 1}",
                                         "a buoyant segment cannot lie on the seabed")
                 pieces.append(Piece(i, lo, hi - lo, True, 0.0))
-            if i > 0 and line.joint_weight[i - 1] < 0.0 and starts[i] < td_s:
+            if strict and i > 0 and line.joint_weight[i - 1] < 0.0 and starts[i] < td_s:
                 raise CatenaryError("statics", f"joint after segment {i}",
                                     "a buoy on the laid part would lift it (a mid-water arch):"
                                     " not supported by the catenary statics")
@@ -236,7 +241,7 @@ def extent(line: CatenaryLine, H: float, VF: float) -> tuple[float, float]:
 
 
 def _solution(line: CatenaryLine, H: float, VF: float) -> CatenarySolution:
-    pieces, V_anchor = _pieces(line, H, VF)
+    pieces, V_anchor = _pieces(line, H, VF, strict=True)
     X, Z = extent(line, H, VF)
     laid = sum(p.length for p in pieces if p.laid)
     return CatenarySolution(line=line, H=H, V_fairlead=VF, V_anchor=V_anchor, X=X, Z=Z,

@@ -102,10 +102,8 @@ N_ISTATE_EXTRA = 4
 
 # ---- fstate: float64 vector ----------------------------------------------------------------
 FS_TIME = 0
-FS_ANCHOR_DIR_X = 1  # unit horizontal direction of anchor sliding
-FS_ANCHOR_DIR_Y = 2
-FS_RESIDUAL = 3
-N_FSTATE = 4
+FS_RESIDUAL = 1
+N_FSTATE = 2
 
 # ---- out: float64 vector of outputs ---------------------------------------------------------
 OUT_FX = 0  # force on the vessel at the fairlead, N
@@ -156,11 +154,13 @@ JIT = {"cache": True, "error_model": "numpy",
        "fastmath": {"nsz", "arcp", "contract", "afn", "reassoc"}}
 
 CONTACT_EPS = 1e-6  # m: a node counts as below the seabed when deeper than this
+ANCHOR_SLIP_VELOCITY = 0.01  # m/s: the anchor's sliding resistance is full above this speed
 
 
 @njit(**JIT, inline="always")
-def _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, B):
-    """Inverse of M = mn I + (mt - mn) tau tau^T restricted to the allowed directions.
+def _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, k, B):
+    """Inverse of M = mn I + (mt - mn) tau tau^T (+ k I in the horizontal plane on the seabed,
+    the implicit friction term) restricted to the allowed directions.
 
     mode 0: free in 3-D; 1: on the seabed (horizontal only); 2: planar (ex, ey, 0) and z;
     3: planar and on the seabed ((ex, ey, 0) only).
@@ -181,9 +181,9 @@ def _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, B):
     dm = mt - mn
     if mode == 1:
         # 2x2 block in x, y
-        s00 = mn + dm * tx * tx
+        s00 = mn + k + dm * tx * tx
         s01 = dm * tx * ty
-        s11 = mn + dm * ty * ty
+        s11 = mn + k + dm * ty * ty
         det = s00 * s11 - s01 * s01
         B[0, 0] = s11 / det
         B[0, 1] = -s01 / det
@@ -211,7 +211,7 @@ def _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, B):
         B[2, 1] = B[1, 2]
         B[2, 2] = i11
         return
-    inv = 1.0 / (mn + dm * th * th)
+    inv = 1.0 / (mn + k + dm * th * th)
     B[0, 0] = inv * ex * ex
     B[0, 1] = inv * ex * ey
     B[1, 0] = B[0, 1]
@@ -220,7 +220,24 @@ def _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, B):
 
 
 @njit(**JIT)
-def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, params, istate, fstate,
+def _laid(istate, elem):
+    """Laid part, contiguous from the anchor: (unstretched length, weight in water, last node)."""
+    ne = elem.shape[0]
+    length = 0.0
+    weight = 0.0
+    td = 0
+    for e in range(ne):
+        if (e == 0 or istate[e] == 1) and istate[e + 1] == 1:
+            length += elem[e, EP_L0]
+            weight += elem[e, EP_W] * elem[e, EP_L0]
+            td = e + 1
+        else:
+            break
+    return length, weight, td
+
+
+@njit(**JIT)
+def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, istate, fstate,
                   A, Bc, G, HIST, TE, F, Bm):
     """Evaluate a_i, b_i, g_i (see the module docstring) at the estimate RN.
 
@@ -229,6 +246,7 @@ def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, params, istate, f
     nn = RN.shape[0]
     ne = nn - 1
     c = 0.5 * h * h
+    c11 = 11.0 * h / 12.0
     depth = params[PA_DEPTH]
     zbed = -depth
     ramp = ramp_factor(t_new, params[PA_RAMP_TIME])
@@ -309,25 +327,31 @@ def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, params, istate, f
             fy -= ciso * um * uy
             fz -= ciso * um * uz
         mass = node[i, NP_MASS] + node[i, NP_AISO]
+        kf = 0.0
         if contact:
-            # seabed friction (eq. 3.13) proportional to the seabed reaction (the node's weight
-            # where the line lies flat, fading to zero at lift-off), full above vfric
+            # seabed friction (eq. 3.13) as Coulomb friction: lambda_c times the seabed reaction
+            # (the node's weight where the line lies flat, fading to zero at lift-off),
+            # regularised below vfric, f = -c v_h with c = lambda_c R / max(|v_h|, vfric).
+            # Implicit: with Houbolt's v = 11/(6h) (r^{n+1} - Q), the term moves into the
+            # horizontal mass as k = 11 h c / 12 (docs/mooring.md).
             fzt = fz
             if i < nn - 1:
                 fzt += Tt[i] * TE[i, 2]
             if i > 0:
                 fzt -= Tt[i - 1] * TE[i - 1, 2]
             vh = math.sqrt(vx * vx + vy * vy)
-            fr = lam_c * max(-fzt, 0.0) / max(vh, vfric)
-            fx -= fr * vx
-            fy -= fr * vy
+            kf = c11 * lam_c * max(-fzt, 0.0) / max(vh, vfric)
         if i == 0:
-            # dragging anchor (eq. 3.48): resistance against the sliding direction
+            # dragging anchor (eq. 3.48): the holding force P_A of eq. 3.49 resists its motion
+            # as Coulomb friction regularised below ANCHOR_SLIP_VELOCITY, and D_A as damping;
+            # both implicit like the line's friction (no stored direction: it follows v)
             mass += params[PA_ANCHOR_MASS]
             kappa = math.degrees(math.asin(min(max(TE[0, 2], 0.0), 1.0)))
-            pa = params[PA_ANCHOR_GRIP] * math.exp(-0.05 * kappa)
-            fx -= pa * fstate[FS_ANCHOR_DIR_X] + params[PA_ANCHOR_DAMPING] * vx
-            fy -= pa * fstate[FS_ANCHOR_DIR_Y] + params[PA_ANCHOR_DAMPING] * vy
+            _, laid_w, _ = _laid(istate, elem)
+            pa = (params[PA_ANCHOR_GRIP] * math.exp(-0.05 * kappa)
+                  + params[PA_LAMBDA_C] * laid_w)
+            vh = math.sqrt(vx * vx + vy * vy)
+            kf += c11 * (pa / max(vh, ANCHOR_SLIP_VELOCITY) + params[PA_ANCHOR_DAMPING])
         F[i, 0] = fx
         F[i, 1] = fy
         F[i, 2] = fz
@@ -358,10 +382,16 @@ def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, params, istate, f
                 Bc[i, 2] = c1 * TE[i - 1, 2] + s * tz
             continue
         mode = (1 if contact else 0) + (2 if planar else 0)
-        _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, Bm)
+        _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, kf, Bm)
+        # implicit friction: g = hist + k B (Q - hist) + (h^2/2) B f, Q = (18 r^n - 9 r^{n-1}
+        # + 2 r^{n-2}) / 11 (zero when not on the seabed)
+        qx = qy = 0.0
+        if kf != 0.0:
+            qx = kf * ((18.0 * R0[i, 0] - 9.0 * R1[i, 0] + 2.0 * R2[i, 0]) / 11.0 - HIST[i, 0])
+            qy = kf * ((18.0 * R0[i, 1] - 9.0 * R1[i, 1] + 2.0 * R2[i, 1]) / 11.0 - HIST[i, 1])
         for k in range(3):
-            bf = Bm[k, 0] * fx + Bm[k, 1] * fy + Bm[k, 2] * fz
-            G[i, k] = HIST[i, k] + c * bf
+            bf = Bm[k, 0] * (c * fx + qx) + Bm[k, 1] * (c * fy + qy) + Bm[k, 2] * c * fz
+            G[i, k] = HIST[i, k] + bf
             if not last:
                 A[i, k] = c * (Bm[k, 0] * TE[i, 0] + Bm[k, 1] * TE[i, 1] + Bm[k, 2] * TE[i, 2])
             else:
@@ -455,23 +485,6 @@ def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1):
 
 
 @njit(**JIT)
-def _laid(istate, elem):
-    """Laid part, contiguous from the anchor: (unstretched length, weight in water, last node)."""
-    ne = elem.shape[0]
-    length = 0.0
-    weight = 0.0
-    td = 0
-    for e in range(ne):
-        if (e == 0 or istate[e] == 1) and istate[e + 1] == 1:
-            length += elem[e, EP_L0]
-            weight += elem[e, EP_W] * elem[e, EP_L0]
-            td = e + 1
-        else:
-            break
-    return length, weight, td
-
-
-@njit(**JIT)
 def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, fstate, W3, W1, Bm):
     """Solve one internal step; on success the new positions are in W3[W3_P], tensions in T.
 
@@ -518,7 +531,8 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, fstate, W3, W1, 
                 CUR[i] = power_law_speed(R0[i, 2], params[PA_DEPTH], vsurf)
         n_eval = 0
         while True:
-            _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, params, istate, fstate,
+            _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, istate,
+                          fstate,
                           A, Bc, G, HIST, TE, F, Bm)
             n_eval += 1
             it, res, worst = _newton(A, Bc, G, Tt, P, elem, slack, tol, max_iter - total_it,
@@ -596,8 +610,6 @@ def _update_active_sets(P, T, node, elem, params, istate, fstate, W3):
     if (params[PA_ANCHOR_FIXED] < 0.5 and istate[nn + ne + IS_ANCHOR_MOVING] == 0
             and pull > holding):
         istate[nn + ne + IS_ANCHOR_MOVING] = 1
-        fstate[FS_ANCHOR_DIR_X] = px / pull
-        fstate[FS_ANCHOR_DIR_Y] = py / pull
     return holding, pull
 
 
@@ -651,20 +663,16 @@ def advance(nsub, h, pos, vel, X, T, node, elem, params, istate, fstate, W3, W1,
                 X[2, i, k] = X[1, i, k]
                 X[1, i, k] = X[0, i, k]
                 X[0, i, k] = P[i, k]
-        if istate[nn + ne + IS_ANCHOR_MOVING] == 1:
-            vx = X[0, 0, 0] - X[1, 0, 0]
-            vy = X[0, 0, 1] - X[1, 0, 1]
-            if vx * fstate[FS_ANCHOR_DIR_X] + vy * fstate[FS_ANCHOR_DIR_Y] <= 0.0:
-                if pull <= holding:
-                    # the velocity has reversed and the pull no longer breaks it out: it stops
-                    istate[nn + ne + IS_ANCHOR_MOVING] = 0
-                    for k in range(3):
-                        X[1, 0, k] = X[0, 0, k]
-                        X[2, 0, k] = X[0, 0, k]
-            else:
-                vh = math.sqrt(vx * vx + vy * vy)
-                fstate[FS_ANCHOR_DIR_X] = vx / vh
-                fstate[FS_ANCHOR_DIR_Y] = vy / vh
+        if istate[nn + ne + IS_ANCHOR_MOVING] == 1 and pull <= holding:
+            # second-order backward difference of the three stored levels
+            vx = (3.0 * X[0, 0, 0] - 4.0 * X[1, 0, 0] + X[2, 0, 0]) / (2.0 * h)
+            vy = (3.0 * X[0, 0, 1] - 4.0 * X[1, 0, 1] + X[2, 0, 1]) / (2.0 * h)
+            if vx * vx + vy * vy < ANCHOR_SLIP_VELOCITY ** 2:
+                # slow, and the pull no longer breaks it out: it holds again (at rest)
+                istate[nn + ne + IS_ANCHOR_MOVING] = 0
+                for k in range(3):
+                    X[1, 0, k] = X[0, 0, k]
+                    X[2, 0, k] = X[0, 0, k]
     fstate[FS_TIME] = t0 + nsub * h
     istate[nn + ne + IS_STATUS] = STATUS_OK
     istate[nn + ne + IS_LAST_ITER] = max_it

@@ -27,6 +27,10 @@ DEFAULT_CDT = 0.17
 DEFAULT_CAN = 1.98
 DEFAULT_CAT = 0.20
 
+MAX_STRAIN = 0.10
+"""A line that could reach its fairlead only beyond this elongation is rejected as too short
+(chain breaks near 2 %, polyester near 15 %: 10 % is past any working mooring)."""
+
 
 @dataclass(frozen=True)
 class Segment:
@@ -185,7 +189,8 @@ class _Reader:
         for k in table:
             if k not in allowed:
                 name = f"{prefix}.{k}" if prefix else k
-                raise self.fail(name, table[k], f"unknown key; allowed: {', '.join(sorted(allowed))}")
+                raise self.fail(name, table[k],
+                                f"unknown key; allowed: {', '.join(sorted(allowed))}")
 
     def number(self, table: dict, key: str, prefix: str, *, default: Any = ..., positive=False,
                nonnegative=False) -> float | None:
@@ -430,10 +435,11 @@ def _check_geometry(line: LineDefinition) -> None:
     if line.anchor.x is not None:
         dist = math.sqrt((fx - line.anchor.x) ** 2 + (fy - line.anchor.y) ** 2
                          + (fz + line.depth) ** 2)
-        if line.total_length <= dist:
+        if line.total_length * (1.0 + MAX_STRAIN) <= dist:
             raise InputError("segments", f"total length {line.total_length:.3f} m",
-                             f"the line is too short to reach the fairlead even fully stretched:"
-                             f" the anchor-fairlead distance is {dist:.3f} m", src)
+                             f"the line is too short to reach the fairlead even fully stretched "
+                             f"(straight, {MAX_STRAIN:.0%} elongated): the anchor-fairlead "
+                             f"distance is {dist:.3f} m", src)
 
 
 def line_to_dict(line: LineDefinition) -> dict:

@@ -10,6 +10,8 @@ anchor; period 500 s; the angular speed ramps in over 50 s as 0.5 (1 - cos(pi t 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -61,3 +63,40 @@ class CircularMotion:
         ry = s * self._r0[0] + c * self._r0[1]
         w = self.angular_speed(t) * self.radius
         return np.array([-w * ry, w * rx, 0.0])
+
+
+@dataclass(frozen=True)
+class PrescribedRun:
+    """Time series of a line driven by a prescribed fairlead motion."""
+
+    time: np.ndarray  # (n + 1,) s, starting at the initial state
+    force: np.ndarray  # (n + 1, 3) N on the vessel
+    tension_fairlead: np.ndarray  # (n + 1,) N
+    tension_anchor: np.ndarray  # (n + 1,) N
+    positions: list[tuple[float, np.ndarray]]  # snapshots (time, node positions)
+
+
+def drive(line, position: Callable[[float], np.ndarray],
+          velocity: Callable[[float], np.ndarray], duration: float, dt: float,
+          snapshot_every: float = 0.0,
+          on_step: Callable[[int, float], None] | None = None) -> PrescribedRun:
+    """Step a ``MooringLine`` from its current time over ``duration`` with the fairlead at
+    ``position(t)``, ``velocity(t)`` given at the start of each step (first-order hold)."""
+    n = int(round(duration / dt))
+    t0 = line.time
+    times = t0 + dt * np.arange(n + 1)
+    force = np.empty((n + 1, 3))
+    tf = np.empty(n + 1)
+    ta = np.empty(n + 1)
+    force[0], tf[0], ta[0] = line.force, line.tension_fairlead, line.tension_anchor
+    snaps = [(t0, line.positions)]
+    every = int(round(snapshot_every / dt)) if snapshot_every > 0 else 0
+    for k in range(n):
+        t = times[k]
+        line.step(t, dt, position(t), velocity(t))
+        force[k + 1], tf[k + 1], ta[k + 1] = line.force, line.tension_fairlead, line.tension_anchor
+        if every and (k + 1) % every == 0:
+            snaps.append((times[k + 1], line.positions))
+        if on_step is not None:
+            on_step(k, times[k + 1])
+    return PrescribedRun(times, force, tf, ta, snaps)

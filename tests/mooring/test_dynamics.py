@@ -1,0 +1,325 @@
+"""Lumped-mass dynamics: rest, equivalence, refinement, closed-form vibrations, signs, errors."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from conftest import line_dict
+
+from moorcosim.constants import GRAVITY
+from moorcosim.errors import ConvergenceError, InputError
+from moorcosim.mooring import MooringLine, line_from_dict
+from moorcosim.mooring.catenary import CatenaryLine, solve_catenary
+from moorcosim.mooring.prescribed import CircularMotion, drive
+
+DT = 0.01
+
+
+def still(line: MooringLine):
+    p = np.array(line.definition.fairlead)
+    return (lambda t: p), (lambda t: np.zeros(3))
+
+
+def circular_run(d: dict, dt: float = DT, duration: float = 1500.0):
+    ml = MooringLine(line_from_dict(d), dt_internal=dt)
+    mot = CircularMotion(np.array(ml.definition.fairlead), math.pi)
+    return drive(ml, mot.position, mot.velocity, duration, dt)
+
+
+# ------------------------------------------------------------------------------ equilibrium
+@pytest.mark.parametrize("name", ["table41_single", "table42", "table51"])
+def test_static_start_stays_at_rest_for_600_s(name):
+    ml = MooringLine(line_from_dict(line_dict(name)), dt_internal=DT)
+    p0 = ml.positions
+    run = drive(ml, *still(ml), 600.0, DT)
+    dev = np.max(np.abs(run.tension_fairlead / run.tension_fairlead[0] - 1.0))
+    assert dev < 0.01
+    assert dev < 1e-4  # in fact it is exact to the solver tolerance
+    assert np.max(np.abs(ml.positions - p0)) < 1e-3
+
+
+def test_lumped_statics_is_a_force_balance():
+    """At every free node: tensions, weight and (on the seabed) an upward reaction balance."""
+    ml = MooringLine(line_from_dict(line_dict("table42")))
+    r, T = ml.positions, ml.tensions
+    W = ml.mesh.node[:, 7]
+    d = np.diff(r, axis=0)
+    length = np.linalg.norm(d, axis=1)
+    t = d / length[:, None]
+    l0 = ml.mesh.elem[:, 0]
+    EA = ml.mesh.elem[:, 1]
+    np.testing.assert_allclose(length, l0 * (1 + T / EA), rtol=1e-9)
+    net = T[1:, None] * t[1:] - T[:-1, None] * t[:-1]
+    net[:, 2] -= W[1:-1]
+    on = ml.on_seabed[1:-1]
+    np.testing.assert_allclose(net[:, :2], 0.0, atol=1e-6 * T.max())
+    np.testing.assert_allclose(net[~on, 2], 0.0, atol=1e-6 * T.max())
+    assert np.all(net[on, 2] <= 1e-6 * T.max())  # the seabed pushes up, never pulls
+
+
+def test_lumped_statics_converges_to_the_catenary():
+    """Refining the elements, the fairlead tension tends to the continuous catenary's."""
+    d = line_dict("table51")
+    d["pretension"]["horizontal"] = 3.0e5
+    errors = []
+    for factor in (1, 2, 4):
+        dd = line_dict("table51")
+        dd["pretension"] = d["pretension"]
+        for seg in dd["segments"]:
+            seg["elements"] *= factor
+        ml = MooringLine(line_from_dict(dd))
+        errors.append(abs(ml.tension_fairlead / ml.catenary.tension_fairlead - 1.0))
+    assert errors[0] < 2e-3
+    assert errors[1] < errors[0] / 3 and errors[2] < errors[1] / 3  # about second order
+
+
+def test_slow_motion_reproduces_the_statics():
+    """Moved 100 m away from the anchor over 2000 s and held, the line ends at its static
+    equilibrium: fairlead tension within 0.2 % of the continuous catenary there."""
+    ml = MooringLine(line_from_dict(line_dict("table51")), dt_internal=0.02)
+    p0 = np.array(ml.definition.fairlead)
+    T_move = 2000.0
+
+    def s(t):
+        u = min(max(t / T_move, 0.0), 1.0)
+        return 100.0 * (u - math.sin(2 * math.pi * u) / (2 * math.pi))
+
+    def ds(t):
+        u = t / T_move
+        return 0.0 if not 0 < u < 1 else 100.0 / T_move * (1 - math.cos(2 * math.pi * u))
+
+    run = drive(ml, lambda t: p0 + [s(t), 0, 0], lambda t: np.array([ds(t), 0, 0]),
+                2300.0, 0.02)
+    X = math.hypot(*(p0[:2] + [100.0, 0] - ml.anchor_position[:2]))
+    cat = solve_catenary(CatenaryLine.from_definition(ml.definition), X, p0[2] + 783.0)
+    assert run.tension_fairlead[-1] == pytest.approx(cat.tension_fairlead, rel=2e-3)
+    assert ml.force[0] < 0  # the anchor lies at -x: the line pulls the vessel toward it
+
+
+# -------------------------------------------------------------------- the circular motion
+@pytest.fixture(scope="module")
+def single_run():
+    return circular_run(line_dict("table41_single"))
+
+
+def test_three_segment_line_reproduces_the_single_line(single_run):
+    """Thesis 4.4.1 (1): Table 4.1's uniform three-segment line and its single equivalent
+    under the 450 m circular motion: maximum fairlead tension within 2 %."""
+    three = circular_run(line_dict("table41_three"))
+    assert three.tension_fairlead.max() == pytest.approx(single_run.tension_fairlead.max(),
+                                                         rel=0.02)
+
+
+def test_halving_the_time_step_changes_the_maximum_tension_by_less_than_2_percent(single_run):
+    fine = circular_run(line_dict("table41_single"), dt=DT / 2)
+    assert fine.tension_fairlead.max() == pytest.approx(single_run.tension_fairlead.max(),
+                                                        rel=0.02)
+
+
+def test_halving_the_element_length_changes_the_maximum_tension_by_less_than_2_percent(
+        single_run):
+    d = line_dict("table41_single")
+    d["segments"][0]["elements"] = 160
+    fine = circular_run(d)
+    assert fine.tension_fairlead.max() == pytest.approx(single_run.tension_fairlead.max(),
+                                                        rel=0.02)
+
+
+def test_circular_motion_peaks_when_the_fairlead_is_farthest(single_run):
+    """The tension peaks (within 10 s) when the fairlead is farthest from the anchor, which is
+    found from the prescribed motion alone."""
+    ml = MooringLine(line_from_dict(line_dict("table41_single")))
+    mot = CircularMotion(np.array(ml.definition.fairlead), math.pi)
+    t = np.arange(0.0, 500.0, 0.1)
+    dist = [np.linalg.norm(mot.position(ti)[:2] - ml.anchor_position[:2]) for ti in t]
+    t_far = t[int(np.argmax(dist))]
+    first = single_run.time < 500.0
+    t_peak = single_run.time[first][np.argmax(single_run.tension_fairlead[first])]
+    assert abs(t_peak - t_far) < 10.0
+    assert single_run.tension_fairlead.max() > 1.8 * single_run.tension_fairlead[0]
+
+
+# ------------------------------------------------------------- closed-form vibrations
+def _taut_weightless_line(elements: int = 40) -> dict:
+    """A neutrally buoyant line (density = water): straight, tension from its stretch only."""
+    return {
+        "depth": 100.0,
+        "anchor": {"x": -300.0, "y": 0.0, "mass": 1000.0},
+        "fairlead": {"x": 0.0, "y": 0.0, "z": -20.0},
+        "segments": [{"length": 305.0, "mass_per_length": 100.0, "diameter": 0.1,
+                      "EA": 5.0e8, "elements": elements, "density": 1025.0,
+                      "Cdn": 0.0, "Cdt": 0.0, "Can": 1.0, "Cat": 0.5}],
+    }
+
+
+def _period(t: np.ndarray, y: np.ndarray) -> float:
+    y = y - y.mean()
+    up = np.nonzero((y[:-1] < 0) & (y[1:] >= 0))[0]
+    tc = t[up] - y[up] * (t[up + 1] - t[up]) / (y[up + 1] - y[up])
+    return float(np.mean(np.diff(tc)))
+
+
+def _string_period(direction: str, dt: float) -> tuple[float, float]:
+    """(simulated, closed-form) first-mode period of the taut weightless line: fixed-fixed
+    string, f1 = sqrt(T/mu_n)/(2 l) transversely and sqrt(EA/mu_t)/(2 l0) axially, mu being the
+    mass plus the normal / tangential added mass per metre."""
+    d = _taut_weightless_line()
+    ml = MooringLine(line_from_dict(d), dt_internal=dt)
+    seg = ml.definition.segments[0]
+    T = float(np.mean(ml.tensions))
+    length = float(np.sum(np.linalg.norm(np.diff(ml.positions, axis=0), axis=1)))
+    rho = 1025.0
+    p0 = np.array(ml.definition.fairlead)
+    e = (p0 - ml.anchor_position) / np.linalg.norm(p0 - ml.anchor_position)
+    if direction == "transverse":
+        mu = seg.mass_per_length + seg.Can * rho * seg.area
+        f = math.sqrt(T * (length / seg.length) / mu) / (2 * length)
+        shape, amp = np.array([0.0, 1.0, 0.0]), 1.0
+    else:
+        mu = seg.mass_per_length + seg.Cat * rho * seg.area
+        f = math.sqrt(seg.EA / mu) / (2 * seg.length)
+        shape, amp = e, 0.05
+    kick = 0.5 / f  # a smooth bump of the fairlead lasting half a period, then held
+
+    def pos(t):
+        return p0 + amp * shape * math.sin(math.pi * min(t / kick, 1.0)) ** 2
+
+    def vel(t):
+        if t >= kick:
+            return np.zeros(3)
+        return amp * shape * math.pi / kick * math.sin(2 * math.pi * t / kick)
+
+    mid = len(ml.positions) // 2 - 3  # not a node of the second mode
+    ys = []
+    run = drive(ml, pos, vel, kick + 12.0 / f, dt,
+                on_step=lambda k, t: ys.append(ml.positions[mid] @ shape))
+    t = run.time[1:]
+    keep = t > kick + 0.5 / f
+    return _period(t[keep], np.array(ys)[keep]), 1.0 / f
+
+
+def test_taut_string_transverse_frequency():
+    sim, exact = _string_period("transverse", 0.005)
+    assert sim == pytest.approx(exact, rel=3e-3)
+
+
+def test_taut_string_axial_frequency():
+    """Axial mode (3.6 Hz): the closed form at a small step; at omega h = 0.11 Houbolt's known
+    period elongation stays about 1 % (docs/mooring.md, "Time integration")."""
+    fine, exact = _string_period("axial", 0.001)
+    assert fine == pytest.approx(exact, rel=3e-3)
+    coarse, _ = _string_period("axial", 0.005)
+    assert 1.0 < coarse / exact < 1.015
+
+
+# ----------------------------------------------------------------------- signs of forces
+def test_a_line_to_an_anchor_ahead_pulls_the_fairlead_forward():
+    d = line_dict("table41_single")
+    d["pretension"]["bearing_deg"] = 0.0  # anchor ahead, at +x
+    ml = MooringLine(line_from_dict(d))
+    assert ml.anchor_position[0] > 1000.0
+    fx, fy, fz = ml.force
+    assert fx > 0.0 and abs(fy) < 1e-6 * fx
+    assert fz < 0.0  # and its weight hangs on the vessel
+
+
+def test_current_from_ahead_drags_the_line_astern():
+    """A current coming from x0 (direction 0) flows toward -x: a line laid along y is bowed
+    toward -x and pulls the vessel toward -x."""
+    d = line_dict("table51")
+    d["pretension"]["bearing_deg"] = 90.0  # anchor at +y
+    ml = MooringLine(line_from_dict(d), dt_internal=0.02, current_speed=1.0,
+                     current_dir=0.0, ramp_time=50.0)
+    x0 = ml.positions[:, 0].copy()
+    drive(ml, *still(ml), 300.0, 0.02)
+    suspended = ~ml.on_seabed
+    assert np.all(ml.positions[suspended][1:-1, 0] - x0[suspended][1:-1] < 0.0)
+    assert np.min(ml.positions[:, 0] - x0) < -5.0
+    assert ml.force[0] < 0.0
+
+
+def test_current_profile_eq_3_7():
+    from moorcosim.environment import current_velocity
+
+    v = current_velocity(-250.0, 500.0, 2.0, math.pi / 2)  # from +y: flows toward -y
+    assert v[1] == pytest.approx(-2.0 * 0.5 ** (1 / 7))
+    assert abs(v[0]) < 1e-12
+    assert current_velocity(0.0, 500.0, 2.0, 0.0)[0] == pytest.approx(-2.0)
+    assert np.all(current_velocity(-500.0, 500.0, 2.0, 0.0) == 0.0)
+
+
+# --------------------------------------------------------------------------- 2-D mode
+def test_planar_mode_keeps_the_line_in_its_plane():
+    d = line_dict("table41_single")
+    ml = MooringLine(line_from_dict(d), planar=True)
+    mot = CircularMotion(np.array(ml.definition.fairlead), math.pi)
+    run = drive(ml, mot.position, mot.velocity, 300.0, DT)
+    assert np.max(np.abs(ml.positions[:-1, 1])) < 1e-9  # the fairlead node itself moves
+    assert np.max(np.abs(run.force[:, 1])) < 1e-9
+
+
+def test_planar_mode_changes_nothing_for_in_plane_motion():
+    d = line_dict("table41_single")
+    runs = []
+    for planar in (False, True):
+        ml = MooringLine(line_from_dict(d), planar=planar)
+        p0 = np.array(ml.definition.fairlead)
+        runs.append(drive(ml, lambda t, p0=p0: p0 + [20 * math.sin(0.05 * t), 0, 0],
+                          lambda t: np.array([math.cos(0.05 * t), 0, 0]), 200.0, DT))
+    np.testing.assert_allclose(runs[1].force, runs[0].force, rtol=1e-9, atol=1e-6)
+
+
+# ----------------------------------------------------------------------------- errors
+def test_bad_step_arguments_raise_clear_errors():
+    ml = MooringLine(line_from_dict(line_dict("table41_single")))
+    p = np.array(ml.definition.fairlead)
+    with pytest.raises(InputError, match="fairlead"):
+        ml.step(0.0, DT, [np.nan, 0.0, -22.05], [0, 0, 0])
+    with pytest.raises(InputError, match="above the seabed"):
+        ml.step(0.0, DT, [0.0, 0.0, -600.0], [0, 0, 0])
+    with pytest.raises(InputError, match="within"):
+        ml.step(0.0, DT, [5000.0, 0.0, -22.05], [0, 0, 0])
+    with pytest.raises(InputError, match="multiple of dt_internal"):
+        ml.step(0.0, 0.015, p, [0, 0, 0])
+    with pytest.raises(InputError, match="line's time"):
+        ml.step(1.0, DT, p, [0, 0, 0])
+    assert ml.time == 0.0  # nothing was stepped
+    ml.step(0.0, DT, p, [0, 0, 0])
+    assert ml.time == pytest.approx(DT)
+
+
+def test_non_convergence_raises_and_keeps_the_last_good_state():
+    d = line_dict("table41_single")
+    d["solver"] = {"max_iterations": 2}
+    ml = MooringLine(line_from_dict(d))
+    p = np.array(ml.definition.fairlead)
+    ml.step(0.0, DT, p, np.zeros(3))
+    good = ml.get_state()
+    with pytest.raises(ConvergenceError) as exc:
+        ml.step(DT, 0.05, p + [8.0, 0, 0], np.zeros(3))  # an 8 m jump in one step
+    err = exc.value
+    assert err.time > DT and "element" in err.where and err.residual > 0
+    assert np.all(np.isfinite(ml.positions)) and np.all(np.isfinite(ml.force))
+    assert ml.time < DT + 0.05
+    ml.set_state(good)
+    np.testing.assert_array_equal(ml.positions, good.X[0])
+
+
+def test_state_roundtrip_reproduces_the_trajectory_exactly():
+    ml = MooringLine(line_from_dict(line_dict("table42")))
+    mot = CircularMotion(np.array(ml.definition.fairlead), math.pi)
+    drive(ml, mot.position, mot.velocity, 60.0, DT)
+    saved = ml.get_state()
+    first = drive(ml, mot.position, mot.velocity, 30.0, DT)
+    ml.set_state(saved)
+    again = drive(ml, mot.position, mot.velocity, 30.0, DT)
+    np.testing.assert_array_equal(first.force, again.force)
+    np.testing.assert_array_equal(first.tension_anchor, again.tension_anchor)
+
+
+def test_submerged_weight_uses_the_material_density():
+    ml = MooringLine(line_from_dict(line_dict("table41_single")))
+    total = ml.mesh.node[:, 7].sum()
+    assert total == pytest.approx(1595.0 * 299.8 * GRAVITY * (1 - 1025 / 7850), rel=1e-12)
