@@ -62,7 +62,7 @@ def main() -> None:
         us = el / (n - 1) * 1e6
         best = min(best, us)
         print(f"run {r + 1}: {el:.2f} s wall, {us:.2f} us/step, mean Newton iterations "
-              f"{iters / (n - 1):.2f}, max fairlead tension {ml.tension_fairlead:.0f} N (final)")
+              f"{iters / (n - 1):.2f}, final fairlead tension {ml.tension_fairlead:.0f} N")
     print(f"line_step_us={best:.2f} rtf={dt / (best * 1e-6):.0f}")
 
 

@@ -381,6 +381,40 @@ def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, ist
                 Bc[i, 1] = c1 * TE[i - 1, 1] + s * ty
                 Bc[i, 2] = c1 * TE[i - 1, 2] + s * tz
             continue
+        if contact and not planar:
+            # horizontal block S = (mn + k) I + (mt - mn) tau_h tau_h^T, by Sherman-Morrison:
+            # S^-1 v = v/m1 - d tau_h (tau_h . v), m1 = mn + k, d = (mt-mn)/(m1 (m1 + (mt-mn)|tau_h|^2))
+            m1 = mn + kf
+            dmn = mt - mn
+            dd = dmn / (m1 * (m1 + dmn * (tx * tx + ty * ty)))
+            ic = 1.0 / m1
+            qx = qy = 0.0
+            if kf != 0.0:
+                qx = kf * ((18.0 * R0[i, 0] - 9.0 * R1[i, 0] + 2.0 * R2[i, 0]) / 11.0
+                           - HIST[i, 0])
+                qy = kf * ((18.0 * R0[i, 1] - 9.0 * R1[i, 1] + 2.0 * R2[i, 1]) / 11.0
+                           - HIST[i, 1])
+            vx_ = c * fx + qx
+            vy_ = c * fy + qy
+            s = dd * (tx * vx_ + ty * vy_)
+            G[i, 0] = HIST[i, 0] + ic * vx_ - s * tx
+            G[i, 1] = HIST[i, 1] + ic * vy_ - s * ty
+            G[i, 2] = zbed
+            if last:
+                A[i, 0] = A[i, 1] = A[i, 2] = 0.0
+            else:
+                s = dd * (tx * TE[i, 0] + ty * TE[i, 1])
+                A[i, 0] = c * (ic * TE[i, 0] - s * tx)
+                A[i, 1] = c * (ic * TE[i, 1] - s * ty)
+                A[i, 2] = 0.0
+            if i == 0:
+                Bc[i, 0] = Bc[i, 1] = Bc[i, 2] = 0.0
+            else:
+                s = dd * (tx * TE[i - 1, 0] + ty * TE[i - 1, 1])
+                Bc[i, 0] = c * (ic * TE[i - 1, 0] - s * tx)
+                Bc[i, 1] = c * (ic * TE[i - 1, 1] - s * ty)
+                Bc[i, 2] = 0.0
+            continue
         mode = (1 if contact else 0) + (2 if planar else 0)
         _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, kf, Bm)
         # implicit friction: g = hist + k B (Q - hist) + (h^2/2) B f, Q = (18 r^n - 9 r^{n-1}
