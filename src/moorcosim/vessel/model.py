@@ -318,8 +318,8 @@ class Vessel:
     definition:
         A :class:`VesselDefinition`, or a path to / the text of a vessel file.
     tables:
-        A table file path or an already read dataset; ``None`` uses the vessel file's
-        ``seakeeping.table_file`` if it has one. Without tables the vertical motions stay
+        A table file path or an already read dataset; ``None`` (or "") uses the vessel
+        file's ``seakeeping.table_file`` if it has one. Without tables the vertical motions stay
         zero and there is no wave drift (waves are then refused).
     environment:
         :class:`Environment` (waves, wind, current, ramp).
@@ -360,6 +360,8 @@ class Vessel:
         self.wave = RegularWave.from_parameters(env.wave_height, env.wave_lambda_over_L,
                                                 env.wave_period, env.wave_dir, vd.L_pp,
                                                 env.wave_phase)
+        if isinstance(tables, str) and not tables.strip():
+            tables = None  # an empty FMU String parameter: the vessel file's table, if any
         if tables is None and vd.table_file is not None:
             tables = vd.table_file
         self.coefficients: SeakeepingCoefficients | None = None
