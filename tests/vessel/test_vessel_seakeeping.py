@@ -184,3 +184,59 @@ def test_drift_scales_with_the_amplitude_squared(esso, table_path):  # noqa: F81
     a = Vessel(esso, table_path, Environment(wave_height=1.0, wave_dir=1.0)).loads["drift"]
     b = Vessel(esso, table_path, Environment(wave_height=3.0, wave_dir=1.0)).loads["drift"]
     assert b == pytest.approx(9.0 * a, rel=1e-12)
+
+
+def test_waves_ramp_in_by_their_amplitude(esso, table_path):  # noqa: F811
+    """During the ramp the amplitude is a f(t): excitation ~ f, drift ~ f^2."""
+    from moorcosim.environment import ramp_factor
+
+    env = Environment(wave_height=2.0, wave_dir=0.7, ramp_time=200.0)
+    v = Vessel(esso, table_path, env)
+    assert np.all(v.loads["wave_excitation"] == 0.0) and np.all(v.loads["drift"] == 0.0)
+    full = Vessel(esso, table_path, Environment(wave_height=2.0, wave_dir=0.7))
+    v.time = full.time = 60.0
+    v.evaluate()
+    full.evaluate()
+    f = ramp_factor(60.0, 200.0)
+    assert v.loads["wave_excitation"] == pytest.approx(f * full.loads["wave_excitation"])
+    assert v.loads["drift"] == pytest.approx(f**2 * full.loads["drift"])
+
+
+def test_surge_drift_only_on_request(esso, table_path):  # noqa: F811
+    """The thesis neglects the surge drift force (2.5.3); surge_drift=True applies it."""
+    env = Environment(wave_height=2.0, wave_dir=0.0)  # head sea: mu = 180 deg
+    assert Vessel(esso, table_path, env).loads["drift"][0] == 0.0
+    fx, _, _ = vt.drift(1.0, math.pi)
+    v = Vessel(esso, table_path, env, surge_drift=True)
+    assert v.loads["drift"][0] == pytest.approx(fx)
+    assert fx < 0.0  # head seas push the hull astern
+
+
+def test_added_mass_from_the_table(esso, table_path):  # noqa: F811
+    """Method "table": m_y = A22 and i_zz = A66 at the table's largest lambda/L."""
+    from dataclasses import replace
+
+    v = Vessel(replace(esso, added_mass_method="table"), table_path)
+    assert v.m_y == pytest.approx(vt.added(2.0, False)[1, 1])
+    assert v.i_zz == pytest.approx(vt.added(2.0, False)[5, 5])
+    with pytest.raises(InputError, match="added_mass.method"):
+        Vessel(replace(esso, added_mass_method="table"))
+
+
+def test_roll_yaw_coupling_of_eq_2_141(esso, table_path):  # noqa: F811
+    """With the coupling on, a steady yaw rate r heels the hull to -B46 r / C44."""
+    from dataclasses import replace
+
+    ves = replace(esso, damping_ratio=(0.0, 0.7, 0.0))  # fast settling
+    r = 0.01
+    v = Vessel(ves, table_path, Environment(wave_lambda_over_L=1.0), horizontal=False,
+               initial_state=VesselState(r=r), roll_yaw_coupling=True)
+    for k in range(2000):
+        v.step(0.5 * k, 0.5)
+    B46 = vt.damping(1.0, False, 0.02)[3, 5]
+    C44 = vt.stiffness(False)[vt.IR, vt.IR]
+    assert v.state.roll == pytest.approx(-B46 * r / C44, rel=1e-6)
+    off = Vessel(ves, table_path, Environment(wave_lambda_over_L=1.0), horizontal=False,
+                 initial_state=VesselState(r=r))
+    off.step(0.0, 0.5)
+    assert off.state.roll == 0.0
