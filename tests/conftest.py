@@ -1,26 +1,9 @@
-"""Shared fixtures: the line files shipped with the package."""
+"""Shared test configuration. Helpers live in uniquely named modules (e.g. linefiles.py),
+never imported from a conftest: several conftest modules would shadow one another."""
 
 from __future__ import annotations
 
-from importlib import resources
+import sys
 from pathlib import Path
 
-import pytest
-
-from moorcosim.mooring.linefile import parse_text
-
-LINES = Path(str(resources.files("moorcosim") / "data" / "lines"))
-
-
-def line_path(name: str) -> Path:
-    return LINES / f"{name}.toml"
-
-
-def line_dict(name: str) -> dict:
-    """A shipped line file as a dict, to be modified by a test."""
-    return parse_text(line_path(name).read_text())
-
-
-@pytest.fixture
-def table41_dict() -> dict:
-    return line_dict("table41_single")
+sys.path.insert(0, str(Path(__file__).parent))

@@ -14,6 +14,8 @@ import sys
 COMMANDS: dict[str, tuple[str, str]] = {
     "demo-line": ("moorcosim.demos.line_demo",
                   "one mooring line under the circular fairlead motion of thesis 4.4.1"),
+    "build-fmus": ("moorcosim_fmus.build",
+                   "build the FMI 2.0 co-simulation FMUs (MooringLine.fmu, ...) into --out"),
 }
 
 

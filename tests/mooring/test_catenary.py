@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import line_dict
+from linefiles import line_dict
 from moorpy_ref import moorpy_fairlead_tension
 
 from moorcosim.constants import GRAVITY

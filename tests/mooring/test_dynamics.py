@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import line_dict
+from linefiles import line_dict
 
 from moorcosim.constants import GRAVITY
 from moorcosim.errors import ConvergenceError, InputError

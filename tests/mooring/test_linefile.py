@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from conftest import line_dict, line_path
+from linefiles import line_dict, line_path
 
 from moorcosim.errors import InputError
 from moorcosim.mooring import line_from_dict, load_line

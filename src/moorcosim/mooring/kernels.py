@@ -383,7 +383,8 @@ def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, ist
             continue
         if contact and not planar:
             # horizontal block S = (mn + k) I + (mt - mn) tau_h tau_h^T, by Sherman-Morrison:
-            # S^-1 v = v/m1 - d tau_h (tau_h . v), m1 = mn + k, d = (mt-mn)/(m1 (m1 + (mt-mn)|tau_h|^2))
+            # S^-1 v = v/m1 - d tau_h (tau_h . v), m1 = mn + k,
+            # d = (mt - mn) / (m1 (m1 + (mt - mn) |tau_h|^2))
             m1 = mn + kf
             dmn = mt - mn
             dd = dmn / (m1 * (m1 + dmn * (tx * tx + ty * ty)))

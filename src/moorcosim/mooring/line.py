@@ -21,6 +21,13 @@ from .mesh import LineMesh, anchor_weight_in_water, build_mesh
 MAX_REDO = 8  # re-solves of one step after contact/slack changes
 
 
+def default_line_path() -> str:
+    """The Chapter-5 line of thesis Table 5.1 shipped with the package (the FMU's default)."""
+    from importlib import resources
+
+    return str(resources.files("moorcosim") / "data" / "lines" / "table51.toml")
+
+
 @dataclass(frozen=True)
 class LineState:
     """Everything that evolves in time (for get/set FMU state and roll-back)."""

@@ -438,8 +438,8 @@ def _check_geometry(line: LineDefinition) -> None:
         if line.total_length * (1.0 + MAX_STRAIN) <= dist:
             raise InputError("segments", f"total length {line.total_length:.3f} m",
                              f"the line is too short to reach the fairlead even fully stretched "
-                             f"(straight, {MAX_STRAIN:.0%} elongated): the anchor-fairlead "
-                             f"distance is {dist:.3f} m", src)
+                             f"(straight and {MAX_STRAIN * 100:.0f} percent elongated): the "
+                             f"anchor-fairlead distance is {dist:.3f} m", src)
 
 
 def line_to_dict(line: LineDefinition) -> dict:

@@ -1,0 +1,166 @@
+"""``moorcosim build-fmus``: pack the adapters of this folder into FMI 2.0 co-simulation FMUs.
+
+Each FMU bundles a clean copy of the ``moorcosim`` package (no caches) and a record of what it
+bundles (``moorcosim_bundle.json``: version, source hash, adapter hash), checked at
+instantiation. pythonfmu 0.7.0 writes an incomplete ``modelDescription.xml`` (no units, no
+InitialUnknowns, no output dependencies); it is completed here:
+
+- ``UnitDefinitions`` and the ``unit`` of every Real;
+- ``ModelStructure``: every output in ``Outputs`` with ``dependencies=""`` (outputs change only in
+  doStep: no direct feedthrough, so no algebraic loop for a master to fear) and in
+  ``InitialUnknowns`` without a ``dependencies`` attribute (after initialisation they depend on
+  the parameters and the inputs' start values, i.e. on all knowns);
+- a ``DefaultExperiment`` step of 0.01 s (the thesis's).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import shutil
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ADAPTERS = {"MooringLine": "mooring_line.py"}
+"""FMU model name -> adapter file in this folder."""
+
+# unit -> SI base-unit exponents (FMI 2.0 BaseUnit attributes)
+BASE_UNITS = {
+    "m": {"m": "1"},
+    "m/s": {"m": "1", "s": "-1"},
+    "m/s2": {"m": "1", "s": "-2"},
+    "s": {"s": "1"},
+    "rad": {"rad": "1"},
+    "rad/s": {"rad": "1", "s": "-1"},
+    "N": {"kg": "1", "m": "1", "s": "-2"},
+    "N.m": {"kg": "1", "m": "2", "s": "-2"},
+    "kg": {"kg": "1"},
+}
+
+
+def _load_adapter_module(path: Path):
+    spec = importlib.util.spec_from_file_location(f"_moorcosim_adapter_{path.stem}", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _package_dir() -> Path:
+    import moorcosim
+
+    return Path(moorcosim.__file__).resolve().parent
+
+
+def complete_model_description(xml_text: bytes, units: dict[str, str],
+                               step_size: float = 0.01) -> bytes:
+    """Add units, the full ModelStructure and a default experiment (see the module doc)."""
+    root = ET.fromstring(xml_text)
+    variables = root.find("ModelVariables")
+    used = sorted({u for u in units.values()})
+    for u in used:
+        if u not in BASE_UNITS:
+            raise ValueError(f"unit {u!r} has no BaseUnit definition in build.BASE_UNITS")
+    # UnitDefinitions go right after CoSimulation (schema order)
+    old = root.find("UnitDefinitions")
+    if old is not None:
+        root.remove(old)
+    unit_defs = ET.Element("UnitDefinitions")
+    for u in used:
+        unit = ET.SubElement(unit_defs, "Unit", name=u)
+        ET.SubElement(unit, "BaseUnit", BASE_UNITS[u])
+    children = list(root)
+    cs_index = next(i for i, c in enumerate(children) if c.tag == "CoSimulation")
+    root.insert(cs_index + 1, unit_defs)
+    outputs = []
+    for index, sv in enumerate(variables.findall("ScalarVariable"), start=1):
+        name = sv.get("name")
+        real = sv.find("Real")
+        if real is not None and name in units:
+            real.set("unit", units[name])
+        if sv.get("causality") == "output":
+            outputs.append(index)
+    structure = root.find("ModelStructure")
+    for child in list(structure):
+        structure.remove(child)
+    if outputs:
+        out_node = ET.SubElement(structure, "Outputs")
+        for i in outputs:
+            ET.SubElement(out_node, "Unknown", index=str(i), dependencies="")
+        init_node = ET.SubElement(structure, "InitialUnknowns")
+        for i in outputs:
+            ET.SubElement(init_node, "Unknown", index=str(i))
+    if root.find("DefaultExperiment") is None:
+        de = ET.Element("DefaultExperiment", startTime="0.0", stepSize=repr(step_size))
+        mv_index = list(root).index(variables)
+        root.insert(mv_index, de)
+    ET.indent(root)
+    return ET.tostring(root, encoding="UTF-8", xml_declaration=True)
+
+
+def _rewrite_zip(fmu: Path, name: str, data: bytes) -> None:
+    tmp = fmu.with_suffix(".tmp")
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            content = data if item.filename == name else src.read(item.filename)
+            dst.writestr(item, content)
+    tmp.replace(fmu)
+
+
+def build_fmu(model: str, out_dir: Path) -> Path:
+    """Build ``out_dir/<model>.fmu`` from its adapter; returns the path."""
+    from pythonfmu.builder import FmuBuilder
+
+    from moorcosim.provenance import BUNDLE_FILE, bundle_record
+
+    adapter = HERE / ADAPTERS[model]
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="moorcosim_fmu_") as tmp:
+        tmp = Path(tmp)
+        pkg = tmp / "moorcosim"
+        shutil.copytree(_package_dir(), pkg, ignore=shutil.ignore_patterns("__pycache__",
+                                                                            "*.pyc"))
+        record = tmp / BUNDLE_FILE
+        record.write_text(json.dumps(bundle_record(adapter), indent=2))
+        fmu = FmuBuilder.build_FMU(adapter, dest=out_dir, project_files=[pkg, record],
+                                   canGetAndSetFMUstate=True,
+                                   canHandleVariableCommunicationStepSize=True)
+    fmu = Path(fmu)
+    units = _load_adapter_module(adapter).UNITS
+    with zipfile.ZipFile(fmu) as z:
+        xml_text = z.read("modelDescription.xml")
+    _rewrite_zip(fmu, "modelDescription.xml", complete_model_description(xml_text, units))
+    return fmu
+
+
+def build_fmus(out_dir: Path, models: list[str] | None = None) -> list[Path]:
+    return [build_fmu(m, out_dir) for m in (models or list(ADAPTERS))]
+
+
+# ----------------------------------------------------------------------------------- CLI
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--out", default="build/fmus", help="output folder (default build/fmus)")
+    p.add_argument("models", nargs="*", metavar="MODEL",
+                   help=f"which FMUs (default all: {', '.join(ADAPTERS)})")
+
+
+def run(args: argparse.Namespace) -> int:
+    unknown = [m for m in args.models if m not in ADAPTERS]
+    if unknown:
+        print(f"unknown FMU {', '.join(unknown)}: choose from {', '.join(ADAPTERS)}",
+              file=sys.stderr)
+        return 2
+    for path in build_fmus(Path(args.out), args.models or None):
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_arguments(ap)
+    sys.exit(run(ap.parse_args()))

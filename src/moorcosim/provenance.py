@@ -1,0 +1,84 @@
+"""Provenance of the package: version and a hash of its source, to tell two builds apart.
+
+An FMU bundles a copy of this package and records its hash; when the FMU is instantiated in a
+process that already holds another copy of ``moorcosim`` (all Python FMUs in one process share
+``sys.modules``), the hashes are compared and a mismatch fails loudly.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+from . import __version__
+
+_SUFFIXES = (".py", ".toml", ".json")
+_cache: dict[Path, str] = {}
+
+
+def source_hash(package_dir: Path | None = None) -> str:
+    """SHA-256 over the relative paths and contents of the package's source and data files."""
+    root = Path(package_dir) if package_dir is not None else Path(__file__).parent
+    root = root.resolve()
+    if root in _cache:
+        return _cache[root]
+    h = hashlib.sha256()
+    for f in sorted(p for p in root.rglob("*") if p.suffix in _SUFFIXES and p.is_file()
+                    and "__pycache__" not in p.parts):
+        h.update(f.relative_to(root).as_posix().encode())
+        h.update(b"\0")
+        h.update(f.read_bytes())
+        h.update(b"\0")
+    _cache[root] = h.hexdigest()
+    return _cache[root]
+
+
+def describe() -> dict[str, str]:
+    """Version, source hash and location of the loaded package."""
+    here = Path(__file__).parent.resolve()
+    return {"version": __version__, "source_hash": source_hash(here), "location": str(here)}
+
+
+BUNDLE_FILE = "moorcosim_bundle.json"
+"""Written into an FMU's resources by the build step: what it bundles."""
+
+
+def file_hash(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def bundle_record(adapter_file: Path) -> dict[str, str]:
+    """What an FMU built now bundles: this package and the adapter file."""
+    info = describe()
+    info.pop("location")
+    info["adapter"] = Path(adapter_file).name
+    info["adapter_hash"] = file_hash(adapter_file)
+    return info
+
+
+def check_bundle(resources: Path, adapter_file: Path) -> None:
+    """Raise RuntimeError if the loaded package or adapter is not the one this FMU bundles.
+
+    ``resources`` is the FMU instance's own resources folder; no record there (the adapter run
+    from a source checkout) means nothing to check.
+    """
+    record_path = Path(resources) / BUNDLE_FILE
+    if not record_path.is_file():
+        return
+    record = json.loads(record_path.read_text())
+    loaded = describe()
+    problems = []
+    if record.get("source_hash") != loaded["source_hash"]:
+        problems.append(f"it bundles moorcosim {record.get('version')} (source "
+                        f"{str(record.get('source_hash'))[:12]}) but this process already runs "
+                        f"moorcosim {loaded['version']} (source {loaded['source_hash'][:12]}) "
+                        f"from {loaded['location']}")
+    if record.get("adapter_hash") != file_hash(adapter_file):
+        problems.append(f"its adapter {record.get('adapter')} differs from the one already "
+                        f"loaded in this process ({adapter_file})")
+    if problems:
+        raise RuntimeError(
+            "FMU built from a different moorcosim than the one loaded: " + "; ".join(problems)
+            + ". Python FMUs in one process share modules: use FMUs built from one version, or "
+              "run them in separate processes.")

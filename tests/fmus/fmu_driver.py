@@ -1,0 +1,86 @@
+"""A small fmpy driver for the FMU tests: one instance, its log messages and call statuses."""
+
+from __future__ import annotations
+
+from ctypes import byref
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    calloc,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    free,
+)
+from fmpy.logging import addLoggerProxy
+
+INPUTS = ["fairlead_x", "fairlead_y", "fairlead_z", "fairlead_vx", "fairlead_vy", "fairlead_vz"]
+OUTPUTS = ["Fx", "Fy", "Fz", "tension_fairlead", "tension_anchor", "anchor_pos_x",
+           "anchor_pos_y", "laid_length", "residual"]
+STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
+
+
+class FmuLine:
+    """One MooringLine FMU instance driven through fmpy, with its log captured."""
+
+    def __init__(self, fmu_path: Path, unzipdir: Path | None = None, name: str = "line"):
+        self.md = read_model_description(str(fmu_path))
+        self.dir = unzipdir or extract(str(fmu_path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages: list[tuple[str, str]] = []
+
+        def logger(env, instance, status, category, message):
+            self.messages.append((STATUS[status], message.decode("utf-8")))
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))
+        self._callbacks = (cb, logger)  # keep them alive
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.fmu.instantiate(callbacks=cb, loggingOn=True)
+        self.ivr = [self.vr[n] for n in INPUTS]
+        self.ovr = [self.vr[n] for n in OUTPUTS]
+
+    def initialize(self, start_time: float = 0.0, strings: dict | None = None,
+                   reals: dict | None = None, booleans: dict | None = None) -> str:
+        """Set parameters and input start values, initialise; returns the worst status."""
+        self.fmu.setupExperiment(startTime=start_time)
+        for name, value in (strings or {}).items():
+            self.fmu.setString([self.vr[name]], [str(value)])
+        for name, value in (reals or {}).items():
+            self.fmu.setReal([self.vr[name]], [float(value)])
+        for name, value in (booleans or {}).items():
+            self.fmu.setBoolean([self.vr[name]], [bool(value)])
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        return "OK"
+
+    def outputs(self) -> np.ndarray:
+        return np.array(self.fmu.getReal(self.ovr))
+
+    def step(self, t: float, dt: float, pos, vel) -> str:
+        """Set the fairlead inputs and do one step; returns the status name."""
+        try:
+            self.fmu.setReal(self.ivr, [*pos, *vel])
+            self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=dt)
+        except Exception as exc:  # fmpy raises FMICallException on a non-OK status
+            status = getattr(exc, "status", None)
+            return STATUS[status] if status is not None else f"EXCEPTION {exc}"
+        return "OK"
+
+    def errors(self) -> list[str]:
+        return [m for s, m in self.messages if s in ("ERROR", "FATAL")]
+
+    def close(self) -> None:
+        try:
+            self.fmu.terminate()
+        finally:
+            self.fmu.freeInstance()

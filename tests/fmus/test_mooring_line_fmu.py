@@ -1,0 +1,253 @@
+"""The MooringLine FMU: validity, equality with the direct model, state, errors, two masters."""
+
+from __future__ import annotations
+
+import json
+import math
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.validation import validate_fmu
+from fmu_driver import INPUTS, OUTPUTS, FmuLine
+from linefiles import line_path
+from moorcosim_fmus.build import build_fmu
+
+from moorcosim.mooring import MooringLine, load_line
+from moorcosim.mooring.prescribed import CircularMotion
+
+DT = 0.01
+TABLE41 = str(line_path("table41_single"))
+
+
+@pytest.fixture(scope="module")
+def fmu_path(tmp_path_factory) -> Path:
+    return build_fmu("MooringLine", tmp_path_factory.mktemp("fmus"))
+
+
+@pytest.fixture(scope="module")
+def unzipped(fmu_path, tmp_path_factory) -> Path:
+    return Path(extract(str(fmu_path), unzipdir=str(tmp_path_factory.mktemp("unzipped"))))
+
+
+def direct_outputs(ml: MooringLine) -> np.ndarray:
+    return np.array([*ml.force, ml.tension_fairlead, ml.tension_anchor, *ml.anchor_position[:2],
+                     ml.laid_length, ml.residual])
+
+
+def circular(ml_or_line):
+    line = ml_or_line.definition if isinstance(ml_or_line, MooringLine) else ml_or_line
+    return CircularMotion(np.array(line.fairlead), math.pi)
+
+
+def test_model_description_is_valid(fmu_path):
+    assert validate_fmu(str(fmu_path)) == []
+    md = read_model_description(str(fmu_path))
+    v = {x.name: x for x in md.modelVariables}
+    assert md.coSimulation.canGetAndSetFMUstate
+    assert v["line_file"].variability == "fixed" and v["line_file"].causality == "parameter"
+    assert v["Fx"].unit == "N" and v["fairlead_x"].unit == "m" and v["current_dir"].unit == "rad"
+    assert {u.variable.name for u in md.outputs} >= set(OUTPUTS)
+    assert all(u.dependencies == [] for u in md.outputs)  # no direct feedthrough
+    assert {u.variable.name for u in md.initialUnknowns} == {u.variable.name for u in md.outputs}
+    # the input start values are the default line's fairlead (Table 5.1 file)
+    assert (v["fairlead_x"].start, v["fairlead_y"].start, v["fairlead_z"].start) == \
+        ("0", "0", "-22.05")
+
+
+def test_outputs_after_initialisation_are_the_statics(fmu_path, unzipped):
+    """With no line file the FMU runs the shipped Table 5.1 line, from the fairlead inputs'
+    values at initialisation; its outputs are then the static solution."""
+    fmu = FmuLine(fmu_path, unzipped, "statics")
+    fmu.initialize(reals={"fairlead_x": 10.0, "fairlead_y": 5.0, "fairlead_z": -20.0})
+    ml = MooringLine(load_line(str(line_path("table51")), fairlead=(10.0, 5.0, -20.0)))
+    np.testing.assert_allclose(fmu.outputs(), direct_outputs(ml), rtol=1e-12)
+    assert "static fairlead tension" in " ".join(m for _, m in fmu.messages)
+    fmu.close()
+
+
+def test_every_output_equals_the_direct_model_step_by_step(fmu_path, unzipped):
+    """Table 4.1 circular motion through fmpy against MooringLine called directly: identical
+    to 1e-12 relative at every step (600 s)."""
+    fmu = FmuLine(fmu_path, unzipped, "compare")
+    fmu.initialize(strings={"line_file": TABLE41})
+    ml = MooringLine(load_line(TABLE41))
+    mot = circular(ml)
+    np.testing.assert_allclose(fmu.outputs(), direct_outputs(ml), rtol=1e-12)
+    worst = 0.0
+    for k in range(int(600 / DT)):
+        t = k * DT
+        p, v = mot.position(t), mot.velocity(t)
+        assert fmu.step(t, DT, p, v) == "OK"
+        ml.step(t, DT, p, v)
+        y, ref = fmu.outputs(), direct_outputs(ml)
+        worst = max(worst, float(np.max(np.abs(y - ref) / np.maximum(np.abs(ref), 1e-30))))
+    assert worst <= 1e-12
+    assert fmu.fmu.getInteger([fmu.vr["iterations"]])[0] == ml.iterations
+    fmu.close()
+
+
+def test_state_roll_back_reproduces_the_trajectory(fmu_path, unzipped):
+    fmu = FmuLine(fmu_path, unzipped, "state")
+    fmu.initialize(strings={"line_file": TABLE41})
+    mot = circular(load_line(TABLE41))
+
+    def run(k0, n):
+        out = []
+        for k in range(k0, k0 + n):
+            t = k * DT
+            assert fmu.step(t, DT, mot.position(t), mot.velocity(t)) == "OK"
+            out.append(fmu.outputs())
+        return np.array(out)
+
+    run(0, 3000)
+    state = fmu.fmu.getFMUstate()
+    first = run(3000, 1000)
+    fmu.fmu.setFMUstate(state)
+    again = run(3000, 1000)
+    np.testing.assert_array_equal(first, again)
+    fmu.fmu.freeFMUstate(state)
+    fmu.close()
+
+
+def test_instances_are_independent(fmu_path, unzipped):
+    """Two lines stepped interleaved in one process give what each gives alone."""
+    a = FmuLine(fmu_path, unzipped, "a")
+    b = FmuLine(fmu_path, unzipped, "b")
+    a.initialize(strings={"line_file": TABLE41})
+    b.initialize(strings={"line_file": str(line_path("table42"))})
+    ma, mb = MooringLine(load_line(TABLE41)), MooringLine(load_line(str(line_path("table42"))))
+    mot_a, mot_b = circular(ma), circular(mb)
+    for k in range(500):
+        t = k * DT
+        for fmu, ml, mot in ((a, ma, mot_a), (b, mb, mot_b)):
+            p, v = mot.position(t), 0.5 * mot.velocity(t)
+            assert fmu.step(t, DT, p, v) == "OK"
+            ml.step(t, DT, p, v)
+            np.testing.assert_allclose(fmu.outputs(), direct_outputs(ml), rtol=1e-12)
+    a.close()
+    b.close()
+
+
+# -------------------------------------------------------------------------------- errors
+def _failed(fmu: FmuLine, *phrases: str) -> None:
+    status = fmu.step(0.0, DT, [0.0, 0.0, -22.05], [0.0, 0.0, 0.0])
+    assert status == "DISCARD"
+    errs = " | ".join(fmu.errors())
+    for p in phrases:
+        assert p in errs, errs
+    assert all(math.isfinite(x) for x in fmu.outputs())
+
+
+def test_broken_line_file(fmu_path, unzipped, tmp_path):
+    bad = tmp_path / "broken.toml"
+    bad.write_text("depth = = 500\n[anchor\n")
+    fmu = FmuLine(fmu_path, unzipped, "broken")
+    fmu.initialize(strings={"line_file": str(bad)})
+    _failed(fmu, "not valid TOML", "broken.toml")
+    fmu.close()
+
+
+def test_negative_length(fmu_path, unzipped):
+    text = line_path("table41_single").read_text().replace("length = 1595.0", "length = -5.0")
+    fmu = FmuLine(fmu_path, unzipped, "negative")
+    fmu.initialize(strings={"line_file": text})
+    _failed(fmu, "segments[1].length", "-5.0", "> 0")
+    fmu.close()
+
+
+def test_unreachable_fairlead(fmu_path, unzipped):
+    text = line_path("table41_single").read_text().replace(
+        "[pretension]\nhorizontal = 23000.0\nbearing_deg = 180.0\n", "").replace(
+        "fixed = true", "fixed = true\nx = -1500.0\ny = 0.0")
+    fmu = FmuLine(fmu_path, unzipped, "unreachable")
+    fmu.initialize(strings={"line_file": text}, reals={"fairlead_x": 500.0})
+    _failed(fmu, "too short to reach the fairlead", "1595.000 m")
+    fmu.close()
+
+
+def test_nan_input(fmu_path, unzipped):
+    fmu = FmuLine(fmu_path, unzipped, "nan")
+    fmu.initialize(strings={"line_file": TABLE41})
+    before = fmu.outputs()
+    status = fmu.step(0.0, DT, [float("nan"), 0.0, -22.05], [0.0, 0.0, 0.0])
+    assert status == "DISCARD"
+    assert any("fairlead_x = nan" in m and "finite" in m for m in fmu.errors())
+    np.testing.assert_array_equal(fmu.outputs(), before)  # finite, unchanged
+    fmu.close()
+
+
+def test_a_second_build_of_another_version_fails_loudly(fmu_path, tmp_path):
+    """An FMU whose bundle differs from the moorcosim already loaded must not run it."""
+    other = tmp_path / "Other.fmu"
+    with zipfile.ZipFile(fmu_path) as src, zipfile.ZipFile(other, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename.endswith("moorcosim_bundle.json"):
+                record = json.loads(data)
+                record["source_hash"] = "0" * 64
+                record["version"] = "0.0.9"
+                data = json.dumps(record).encode()
+            dst.writestr(item, data)
+    with pytest.raises(Exception, match="instantiate"):
+        FmuLine(other, None, "other")
+
+
+# ---------------------------------------------------------------------- other masters
+def test_simulate_fmu_runs_with_an_input_table(fmu_path):
+    from fmpy import simulate_fmu
+
+    ml = MooringLine(load_line(TABLE41))
+    mot = circular(ml)
+    t = np.arange(0.0, 60.0 + DT / 2, DT)
+    table = np.zeros(len(t), dtype=[("time", float)] + [(n, float) for n in INPUTS])
+    table["time"] = t
+    pos = np.array([mot.position(tk) for tk in t])
+    vel = np.array([mot.velocity(tk) for tk in t])
+    for j, name in enumerate(INPUTS):
+        table[name] = (pos if j < 3 else vel)[:, j % 3]
+    res = simulate_fmu(str(fmu_path), start_values={"line_file": TABLE41}, input=table,
+                       output=["tension_fairlead", "Fx"], step_size=DT, stop_time=60.0,
+                       output_interval=DT)
+    for k in range(len(t) - 1):
+        ml.step(t[k], DT, mot.position(t[k]), mot.velocity(t[k]))
+    assert res["time"][-1] == pytest.approx(60.0)
+    assert res["tension_fairlead"][-1] == pytest.approx(ml.tension_fairlead, rel=1e-9)
+
+
+def test_libcosimpy_gives_the_fmpy_results(fmu_path, unzipped):
+    """The same FMU under the Open Simulation Platform's master (libcosimpy)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    md = read_model_description(str(fmu_path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    ex = CosimExecution.from_step_size(step_size=int(round(DT * 1e9)))
+    idx = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(fmu_path),
+                                                         instance_name="line"))
+    ex.string_initial_value(idx, vr["line_file"], TABLE41)
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    man = CosimManipulator.create_override()
+    ex.add_manipulator(manipulator=man)
+    ivr = [vr[n] for n in INPUTS]
+    ovr = [vr[n] for n in OUTPUTS]
+
+    ref = FmuLine(fmu_path, unzipped, "fmpy-ref")
+    ref.initialize(strings={"line_file": TABLE41})
+    mot = circular(load_line(TABLE41))
+    for k in range(int(100 / DT)):
+        t = k * DT
+        p, v = mot.position(t), mot.velocity(t)
+        man.slave_real_values(idx, ivr, [*p, *v])
+        assert ex.step(step_count=1)
+        y = np.array(obs.last_real_values(slave_index=idx, variable_references=ovr))
+        assert ref.step(t, DT, p, v) == "OK"
+        np.testing.assert_allclose(y, ref.outputs(), rtol=1e-9, atol=1e-9)
+    ref.close()
