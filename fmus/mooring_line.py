@@ -85,14 +85,13 @@ class MooringLine(Fmi2Slave):
         self.current_dir = 0.0
         self.planar = False
         fx, fy, fz = DEFAULT_LINE.fairlead
-        self.fairlead_x, self.fairlead_y, self.fairlead_z = fx, fy, fz
-        self.fairlead_vx = self.fairlead_vy = self.fairlead_vz = 0.0
         self._line: Line | None = None
         self._out = [0.0] * K.N_OUT  # before initialisation
         self._failure = ""
         self._start_time = 0.0
-        self._pos = np.array([fx, fy, fz])
-        self._vel = np.zeros(3)
+        self._in = np.array([fx, fy, fz, 0.0, 0.0, 0.0])  # the six inputs
+        self._pos = self._in[:3]  # views: MooringLine.step takes them without a copy
+        self._vel = self._in[3:]
         fixed = Fmi2Variability.fixed
         par = Fmi2Causality.parameter
         self.register_variable(String("line_file", causality=par, variability=fixed,
@@ -106,11 +105,15 @@ class MooringLine(Fmi2Slave):
             self.register_variable(Real(name, causality=Fmi2Causality.input,
                                         variability=Fmi2Variability.continuous,
                                         description=INPUTS[name][1],
+                                        getter=lambda k=k: self._in[k],
                                         setter=self._input_setter(k)))
+        self._output_getters = {}  # value reference -> index into the line's outputs
         for name, (_, desc, idx) in OUTPUTS.items():
-            self.register_variable(Real(name, causality=Fmi2Causality.output,
-                                        variability=Fmi2Variability.continuous,
-                                        description=desc, getter=self._output_getter(idx)))
+            var = Real(name, causality=Fmi2Causality.output,
+                       variability=Fmi2Variability.continuous, description=desc,
+                       getter=self._output_getter(idx))
+            self.register_variable(var)
+            self._output_getters[var.value_reference] = idx
         for name, (_, desc, idx) in INT_OUTPUTS.items():
             self.register_variable(Integer(name, causality=Fmi2Causality.output,
                                            variability=Fmi2Variability.discrete,
@@ -123,17 +126,20 @@ class MooringLine(Fmi2Slave):
         reals = [v for v in self.vars.values() if isinstance(v, Real)]
         self._real_get = {v.value_reference: v.getter for v in reals}
         self._real_set = {v.value_reference: v.setter for v in reals}
+        # fast paths for what a master does every step: all inputs at once, outputs at once
+        by_name = {v.name: v.value_reference for v in self.vars.values()}
+        self._input_vrs = [by_name[n] for n in INPUTS]
+        self._output_vrs = {}  # tuple of value references -> indices into the outputs
 
     # ------------------------------------------------------------------ variable access
     def _input_setter(self, k: int):
-        names = list(INPUTS)
+        name = list(INPUTS)[k]
 
         def setter(value: float) -> None:
             if not math.isfinite(value):
-                self._error(f"{names[k]} = {value}: must be a finite number")
+                self._error(f"{name} = {value}: must be a finite number")
                 return
-            setattr(self, names[k], value)
-            (self._pos if k < 3 else self._vel)[k % 3] = value
+            self._in[k] = value
 
         return setter
 
@@ -141,10 +147,21 @@ class MooringLine(Fmi2Slave):
         return lambda: self._out[idx]
 
     def get_real(self, vrs):
+        key = tuple(vrs)
+        idx = self._output_vrs.get(key)
+        if idx is not None:
+            return np.take(self._out, idx).tolist()
         get = self._real_get
-        return [float(get[vr]()) for vr in vrs]
+        values = [float(get[vr]()) for vr in vrs]
+        if all(vr in self._output_getters for vr in vrs):
+            self._output_vrs[key] = np.array([self._output_getters[vr] for vr in vrs])
+        return values
 
     def set_real(self, vrs, values):
+        if vrs == self._input_vrs:
+            if math.isfinite(math.fsum(values)):
+                self._in[:] = values
+                return
         put = self._real_set
         for vr, value in zip(vrs, values, strict=True):
             put[vr](value)
@@ -206,8 +223,6 @@ class MooringLine(Fmi2Slave):
     def _set_fmu_state(self, state):
         if state["line"] is not None and self._line is not None:
             self._line.set_state(state["line"])
-        self._pos[:] = state["pos"]
-        self._vel[:] = state["vel"]
-        self.fairlead_x, self.fairlead_y, self.fairlead_z = self._pos.tolist()
-        self.fairlead_vx, self.fairlead_vy, self.fairlead_vz = self._vel.tolist()
+        self._in[:3] = state["pos"]
+        self._in[3:] = state["vel"]
         self._failure = state["failure"]
