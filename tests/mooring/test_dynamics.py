@@ -323,3 +323,17 @@ def test_submerged_weight_uses_the_material_density():
     ml = MooringLine(line_from_dict(line_dict("table41_single")))
     total = ml.mesh.node[:, 7].sum()
     assert total == pytest.approx(1595.0 * 299.8 * GRAVITY * (1 - 1025 / 7850), rel=1e-12)
+
+
+def test_a_pretension_too_small_for_the_elements_places_the_anchor_by_the_lumped_model():
+    """Thesis 3.5.1 prints 0.25 kN: the catenary's anchor distance leaves 20 m elements slack,
+    so the anchor is placed for that pretension with the discretised line, which then has
+    exactly that horizontal tension and stays at rest."""
+    d = line_dict("table41_single")
+    d["pretension"]["horizontal"] = 250.0
+    ml = MooringLine(line_from_dict(d))
+    assert ml.placement == "lumped"
+    assert ml.statics.H == pytest.approx(250.0, rel=1e-9)
+    run = drive(ml, *still(ml), 100.0, DT)
+    assert np.max(np.abs(run.tension_fairlead / run.tension_fairlead[0] - 1)) < 1e-4
+    assert MooringLine(line_from_dict(line_dict("table41_single"))).placement == "catenary"

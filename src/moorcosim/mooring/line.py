@@ -13,9 +13,15 @@ import numpy as np
 
 from ..errors import ConvergenceError, InputError
 from . import kernels as K
-from .catenary import CatenaryLine, CatenarySolution, solve_catenary, solve_for_pretension
+from .catenary import (
+    CatenaryError,
+    CatenaryLine,
+    CatenarySolution,
+    solve_catenary,
+    solve_for_pretension,
+)
 from .linefile import LineDefinition
-from .lumped_statics import LumpedStatics, solve_lumped_statics
+from .lumped_statics import LumpedStatics, anchor_distance_for_pretension, solve_lumped_statics
 from .mesh import LineMesh, anchor_weight_in_water, build_mesh
 
 MAX_REDO = 8  # re-solves of one step after contact/slack changes
@@ -88,6 +94,7 @@ class MooringLine:
                 raise InputError(key, value, "must be finite")
             if not ok:
                 raise InputError(key, value, allowed)
+        pretension = line.pretension
         self.definition, self.catenary = place_anchor(line)
         line = self.definition
         self.dt_internal = float(dt_internal)
@@ -95,8 +102,27 @@ class MooringLine:
         self.mesh: LineMesh = build_mesh(line)
         anchor = np.array([line.anchor.x, line.anchor.y, -line.depth])
         fairlead = np.array(line.fairlead, dtype=float)
-        self.statics: LumpedStatics = solve_lumped_statics(self.mesh, anchor, fairlead,
-                                                           H_guess=self.catenary.H)
+        self.placement = "catenary" if pretension is not None else "given"
+        try:
+            self.statics: LumpedStatics = solve_lumped_statics(self.mesh, anchor, fairlead,
+                                                               H_guess=self.catenary.H)
+        except CatenaryError as exc:
+            if pretension is None or "slack" not in str(exc):
+                raise
+            # The catenary's anchor distance leaves the discretised line slack (its touchdown
+            # bend is sharper than an element): place the anchor for the same pretension with
+            # the lumped-mass model instead (docs/mooring.md, 4.2).
+            X = anchor_distance_for_pretension(self.mesh, pretension.horizontal,
+                                               fairlead[2] + line.depth)
+            b = math.radians(pretension.bearing_deg)
+            self.definition = line = line.with_anchor(fairlead[0] + X * math.cos(b),
+                                                      fairlead[1] + X * math.sin(b))
+            anchor = np.array([line.anchor.x, line.anchor.y, -line.depth])
+            self.catenary = solve_catenary(CatenaryLine.from_definition(line),
+                                           X, fairlead[2] + line.depth)
+            self.statics = solve_lumped_statics(self.mesh, anchor, fairlead,
+                                                H_guess=pretension.horizontal)
+            self.placement = "lumped"
         nn, ne = self.mesh.n_nodes, self.mesh.n_elements
         self._nn, self._ne = nn, ne
 

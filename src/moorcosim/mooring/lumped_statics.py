@@ -135,3 +135,9 @@ def solve_lumped_statics(mesh: LineMesh, anchor: np.ndarray, fairlead: np.ndarra
         pos[: td + 1, 2] = anchor[2]
     pos[-1] = fairlead  # closes the root-finder residual (~1e-12 m)
     return LumpedStatics(positions=pos, tensions=T, on_seabed=on_seabed, H=H, V_top=Vtop)
+
+
+def anchor_distance_for_pretension(mesh: LineMesh, H: float, Z: float) -> float:
+    """Horizontal anchor-fairlead distance at which the discretised line has horizontal
+    tension H with the fairlead Z above the anchor (the lumped form of the catenary inverse)."""
+    return _extent(mesh, H, _vtop_for_height(mesh, H, Z))[0]
