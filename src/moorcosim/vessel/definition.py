@@ -27,7 +27,7 @@ import numpy as np
 
 from ..constants import RHO_AIR, RHO_WATER
 from ..errors import InputError
-from ..mooring.linefile import _Reader, parse_text
+from ..schema import FieldReader, parse_text
 from .hull_forces import KIJIMA_KEYS, MUTO_ANGLES_DEG, MUTO_COLUMNS, muto_nodes
 from .wind import fujiwara_coefficients
 
@@ -139,7 +139,7 @@ def load_vessel(path_or_text: str | Path) -> VesselDefinition:
 def vessel_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | None = None
                      ) -> VesselDefinition:
     """Validate a parsed vessel file (see :func:`load_vessel`)."""
-    r = _Reader(source)
+    r = FieldReader(source)
     r.no_unknown(data, _TOP, "")
     fl = r.table(data, "fluid", _FLUID, required=False) or {}
     rho_w = r.number(fl, "rho_water", "fluid", default=RHO_WATER, positive=True)
@@ -221,7 +221,7 @@ def vessel_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | Non
         damping_ratio=damping, rho_water=rho_w, rho_air=rho_a, source=source, **wv)
 
 
-def _muto_table(r: _Reader, mu: dict) -> np.ndarray:
+def _muto_table(r: FieldReader, mu: dict) -> np.ndarray:
     nodes = mu.get("nodes")
     names = [f"{a:g}" for a in MUTO_ANGLES_DEG]
     if not isinstance(nodes, dict):
