@@ -16,6 +16,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
                   "one mooring line under the circular fairlead motion of thesis 4.4.1"),
     "build-fmus": ("moorcosim_fmus.build",
                    "build the FMI 2.0 co-simulation FMUs (MooringLine.fmu, ...) into --out"),
+    "run": ("moorcosim_orchestrator.run",
+            "co-simulate a case (vessel FMU + line FMUs) and write its results folder"),
+    "plot": ("moorcosim_orchestrator.plots", "redraw the plots of a results folder"),
+    "cases": ("moorcosim_orchestrator.casescmd", "list (and check) the case files"),
 }
 
 

@@ -1,0 +1,1 @@
+"""The co-simulation master, in-process runner, results and plots (moorcosim_orchestrator)."""

@@ -1,0 +1,162 @@
+"""The thesis's result plots (Fig. 3.7 template: trajectory with line shapes every 100 s, force
+time histories, 6-DOF motions; plus tension per line and 3-D line shapes), from a results folder.
+
+``moorcosim plot RESULTS`` redraws them from ``timeseries.nc``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from .recorder import TIMESERIES
+
+
+def _hull_outline(L: float, B: float) -> np.ndarray:
+    """Waterplane outline in the body frame (x forward from midship): parallel body, pointed
+    bow and rounded stern, closed polygon (m)."""
+    xb = np.array([-0.5, -0.45, 0.3, 0.42, 0.5, 0.42, 0.3, -0.45, -0.5]) * L
+    yb = np.array([0.0, 0.5, 0.5, 0.4, 0.0, -0.4, -0.5, -0.5, 0.0]) * B
+    return np.column_stack([xb, yb])
+
+
+def _vessel_size(ds: xr.Dataset) -> tuple[float, float, float]:
+    """L_pp, B and x_G of the case's vessel (defaults: ESSO OSAKA)."""
+    try:
+        from moorcosim.cases import load_case
+        from moorcosim.vessel.definition import load_vessel
+
+        case = load_case(ds.attrs["case_file"])
+        vd = load_vessel(case.vessel.file)
+        return vd.L_pp, vd.B, vd.x_G
+    except Exception:
+        return 325.0, 53.0, 10.3025
+
+
+def plot_results(folder: str | Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    folder = Path(folder)
+    ds = xr.open_dataset(folder / TIMESERIES)
+    out = folder / "plots"
+    out.mkdir(exist_ok=True)
+    t = ds["time"].values
+    names = [str(n) for n in ds["line"].values]
+    title = f"{ds.attrs.get('case', '')} ({ds.attrs.get('status', '')})"
+    paths = []
+
+    # 1. trajectory, vessel outline and line shapes every shape interval (Fig. 3.7 a)
+    L, B, xg = _vessel_size(ds)
+    fig, ax = plt.subplots(figsize=(9, 8))
+    ax.plot(ds["x"], ds["y"], "k-", lw=1.0, label="centre of gravity")
+    outline = _hull_outline(L, B) - [xg, 0.0]
+    if "shape_time" in ds.coords:
+        st = ds["shape_time"].values
+        idx = np.searchsorted(t, st).clip(0, len(t) - 1)
+        colors = plt.cm.viridis(np.linspace(0, 1, len(st)))
+        for j, k in enumerate(idx):
+            psi = float(ds["yaw"][k])
+            c, s = math.cos(psi), math.sin(psi)
+            pts = outline @ np.array([[c, s], [-s, c]]) + [float(ds["x"][k]), float(ds["y"][k])]
+            ax.plot(pts[:, 0], pts[:, 1], color=colors[j], lw=0.8)
+            for i in range(len(names)):
+                shape = ds[f"shape_{i}"].values[j]
+                ax.plot(shape[:, 0], shape[:, 1], color=colors[j], lw=0.6)
+        for i in range(len(names)):
+            a = ds[f"shape_{i}"].values[0, 0]
+            ax.plot(a[0], a[1], "kv", ms=6)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x0 (m)")
+    ax.set_ylabel("y0 (m)")
+    ax.set_title(f"{title}: trajectory, vessel and lines every "
+                 f"{_interval(ds):g} s (anchors: triangles)")
+    ax.grid(alpha=0.3)
+    paths.append(_save(fig, out / "trajectory.png"))
+
+    # 2. forces on the vessel (Fig. 3.7 b)
+    fig, axes = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
+    for ax, comp, unit, scale in zip(axes, "XYN", ("kN", "kN", "MN m"), (1e3, 1e3, 1e6),
+                                     strict=True):
+        for src in ("mooring", "hull", "wind", "drift"):
+            ax.plot(t, ds[f"{comp}_{src}"] / scale, lw=0.8, label=src)
+        ax.set_ylabel(f"{comp} ({unit})")
+        ax.grid(alpha=0.3)
+    axes[0].legend(ncol=4, fontsize=8)
+    axes[0].set_title(f"{title}: forces on the vessel (body frame, about G)")
+    axes[-1].set_xlabel("time (s)")
+    paths.append(_save(fig, out / "forces.png"))
+
+    # 3. 6-DOF motions (Fig. 3.7 c, d)
+    fig, axes = plt.subplots(3, 2, figsize=(12, 8), sharex=True)
+    spec = [("x", "surge x0 (m)", 1.0), ("z", "heave (m)", 1.0),
+            ("y", "sway y0 (m)", 1.0), ("roll", "roll (deg)", 180 / math.pi),
+            ("yaw", "yaw (deg)", 180 / math.pi), ("pitch", "pitch (deg)", 180 / math.pi)]
+    for ax, (name, label, scale) in zip(axes.flat, spec, strict=True):
+        ax.plot(t, ds[name] * scale, lw=0.8)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0, 0].set_title(f"{title}: horizontal motions")
+    axes[0, 1].set_title("vertical motions")
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    paths.append(_save(fig, out / "motions.png"))
+
+    # 4. tension per line
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    for i, name in enumerate(names):
+        ax.plot(t, ds["tension_fairlead"][:, i] / 1e3, lw=0.8, label=name)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("fairlead tension (kN)")
+    ax.set_title(f"{title}: tension per line")
+    ax.grid(alpha=0.3)
+    ax.legend(ncol=min(len(names), 5), fontsize=8)
+    paths.append(_save(fig, out / "tensions.png"))
+
+    # 5. 3-D line shapes
+    if "shape_time" in ds.coords:
+        fig = plt.figure(figsize=(10, 8))
+        ax = fig.add_subplot(projection="3d")
+        st = ds["shape_time"].values
+        colors = plt.cm.viridis(np.linspace(0, 1, len(st)))
+        for j in range(len(st)):
+            for i in range(len(names)):
+                shape = ds[f"shape_{i}"].values[j]
+                ax.plot(shape[:, 0], shape[:, 1], shape[:, 2], color=colors[j], lw=0.6)
+        ax.set_xlabel("x0 (m)")
+        ax.set_ylabel("y0 (m)")
+        ax.set_zlabel("z (m)")
+        ax.set_title(f"{title}: line shapes every {_interval(ds):g} s")
+        paths.append(_save(fig, out / "lines3d.png"))
+    ds.close()
+    return paths
+
+
+def _interval(ds: xr.Dataset) -> float:
+    st = ds["shape_time"].values if "shape_time" in ds.coords else np.array([0.0])
+    return float(np.diff(st)[0]) if len(st) > 1 else 0.0
+
+
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    return path
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("results", help="a results folder written by moorcosim run")
+
+
+def run(args: argparse.Namespace) -> int:
+    for path in plot_results(args.results):
+        print(path)
+    return 0

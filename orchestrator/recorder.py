@@ -1,0 +1,184 @@
+"""Results of one run: time series (netCDF via xarray, with units), summary.json, line shapes.
+
+Samples go into preallocated arrays every ``output_interval``; line shapes every
+``shape_interval``. The file ``timeseries.nc`` is rewritten atomically (write, then rename) at
+least once a minute of wall time and at the end, so an interrupted run leaves a readable file
+holding everything up to its last flush, with attributes saying where and why it stopped.
+The maximum fairlead tension of each line is tracked at every communication step (the force
+on the vessel is read every step anyway), not only at the samples.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+import moorcosim
+from moorcosim.cases import Case
+
+from .units import (
+    LINE_CHANNELS,
+    LINE_UNITS,
+    LOAD_UNITS,
+    LOADS,
+    MOTION_UNITS,
+    MOTIONS,
+    LineUnit,
+    VesselUnit,
+)
+
+TIMESERIES = "timeseries.nc"
+SUMMARY = "summary.json"
+
+
+class Recorder:
+    def __init__(self, out_dir: Path, case: Case, line_names: list[str],
+                 flush_seconds: float = 60.0) -> None:
+        self.out = Path(out_dir)
+        self.out.mkdir(parents=True, exist_ok=True)
+        self.case = case
+        self.names = list(line_names)
+        sim = case.simulation
+        n_samples = sim.n_steps // sim.output_every + 1
+        self.time = np.zeros(n_samples)
+        self.motions = np.zeros((n_samples, len(MOTIONS)))
+        self.loads = np.zeros((n_samples, len(LOADS)))
+        self.lines = np.zeros((n_samples, len(self.names), len(LINE_CHANNELS)))
+        self.n = 0
+        self.shape_time: list[float] = []
+        self.shapes: list[list[np.ndarray]] = [[] for _ in self.names]
+        self.max_tension = np.zeros(len(self.names))
+        self.max_tension_time = np.zeros(len(self.names))
+        self.flush_seconds = flush_seconds
+        self._last_flush = time.monotonic()
+        self._motion_row = np.zeros(len(MOTIONS))
+        self._load_row = np.zeros(len(LOADS))
+
+    # -------------------------------------------------------------------- recording
+    def sample(self, t: float, vessel: VesselUnit, lines: list[LineUnit]) -> None:
+        k = self.n
+        self.time[k] = t
+        vessel.record(self.motions[k], self.loads[k])
+        for i, ln in enumerate(lines):
+            ln.record(self.lines[k, i])
+        self.n = k + 1
+        if time.monotonic() - self._last_flush > self.flush_seconds:
+            self.flush(status="running", message=f"running; flushed at t = {t:g} s")
+
+    def shape(self, t: float, lines: list[LineUnit]) -> None:
+        self.shape_time.append(t)
+        for i, ln in enumerate(lines):
+            self.shapes[i].append(np.asarray(ln.shape(), dtype=float).copy())
+
+    def track_tension(self, t: float, forces: np.ndarray) -> None:
+        """Update the running maximum of |force| per line (every step)."""
+        tens = np.sqrt(np.einsum("ij,ij->i", forces, forces))
+        higher = tens > self.max_tension
+        if higher.any():
+            self.max_tension[higher] = tens[higher]
+            self.max_tension_time[higher] = t
+
+    # ----------------------------------------------------------------------- output
+    def dataset(self, status: str, message: str) -> xr.Dataset:
+        n = self.n
+        sim = self.case.simulation
+        ds = xr.Dataset(coords={"time": ("time", self.time[:n].copy(), {"units": "s"}),
+                                "line": ("line", np.array(self.names, dtype=object))})
+        for j, (name, unit) in enumerate(zip(MOTIONS, MOTION_UNITS, strict=True)):
+            ds[name] = ("time", self.motions[:n, j].copy(), {"units": unit})
+        for j, (name, unit) in enumerate(zip(LOADS, LOAD_UNITS, strict=True)):
+            ds[name] = ("time", self.loads[:n, j].copy(),
+                        {"units": unit, "frame": "body (x forward, y port), about G"})
+        for j, (name, unit) in enumerate(zip(LINE_CHANNELS, LINE_UNITS, strict=True)):
+            attrs = {"units": unit}
+            if name in ("Fx", "Fy", "Fz"):
+                attrs["meaning"] = "force on the vessel at the fairlead, earth frame"
+            ds[name] = (("time", "line"), self.lines[:n, :, j].copy(), attrs)
+        ds["max_tension"] = ("line", self.max_tension.copy(),
+                             {"units": "N", "meaning": "maximum over every step"})
+        if self.shape_time:
+            ds = ds.assign_coords(shape_time=("shape_time", np.array(self.shape_time),
+                                              {"units": "s"}))
+            for i, name in enumerate(self.names):
+                arr = np.array(self.shapes[i])
+                ds[f"shape_{i}"] = (("shape_time", f"node_{i}", "xyz"), arr,
+                                    {"units": "m", "line": name,
+                                     "meaning": "node positions, anchor first, earth frame"})
+            ds = ds.assign_coords(xyz=("xyz", np.array(["x", "y", "z"], dtype=object)))
+        ds.attrs.update({
+            "case": self.case.name, "description": self.case.description,
+            "source": self.case.source, "case_file": self.case.path,
+            "status": status, "message": message,
+            "stopped_at": float(self.time[n - 1]) if n else 0.0,
+            "dt": sim.dt, "coupling": sim.coupling, "ramp_time": self.case.environment.ramp_time,
+            "created_by": f"moorcosim {moorcosim.__version__}",
+            "conventions": "SI; earth frame z up, 0 at still water; directions coming from",
+        })
+        return ds
+
+    def flush(self, status: str, message: str) -> Path:
+        path = self.out / TIMESERIES
+        tmp = self.out / (TIMESERIES + ".tmp")
+        self.dataset(status, message).to_netcdf(tmp)
+        os.replace(tmp, path)
+        self._last_flush = time.monotonic()
+        return path
+
+    def summary(self, status: str, message: str, wall: float) -> dict:
+        n = self.n
+        t = self.time[:n]
+        ramp = self.case.environment.ramp_time
+        simulated = float(t[-1]) if n else 0.0
+        after = t > ramp if (n and t[-1] > ramp) else np.ones(n, dtype=bool)
+
+        def stats(x):
+            if x.size == 0:
+                return {"min": 0.0, "mean": 0.0, "max": 0.0}
+            return {"min": float(x.min()), "mean": float(x.mean()), "max": float(x.max())}
+
+        ti = LINE_CHANNELS.index("tension_fairlead")
+        ai = LINE_CHANNELS.index("tension_anchor")
+        lines = {}
+        for i, name in enumerate(self.names):
+            tens = self.lines[:n, i, ti]
+            lines[name] = {
+                "max_tension": float(self.max_tension[i]),
+                "max_tension_time": float(self.max_tension_time[i]),
+                "mean_tension": float(tens.mean()) if n else 0.0,
+                "min_tension": float(tens.min()) if n else 0.0,
+                "max_anchor_tension": float(self.lines[:n, i, ai].max()) if n else 0.0,
+                "after_ramp": stats(tens[after]),
+            }
+        x = self.motions[:n, 0] - (self.motions[0, 0] if n else 0.0)
+        y = self.motions[:n, 1] - (self.motions[0, 1] if n else 0.0)
+        offset = np.hypot(x, y)
+        motions = {name: stats(self.motions[:n, j]) for j, name in enumerate(MOTIONS)}
+        motions_after = {name: stats(self.motions[:n, j][after])
+                         for j, name in enumerate(MOTIONS)}
+        mooring = {name: stats(self.loads[:n, LOADS.index(name)][after])
+                   for name in LOADS if name.endswith("_mooring")}
+        return {
+            "case": self.case.name, "status": status, "message": message,
+            "stopped_at": simulated, "duration_requested": self.case.simulation.duration,
+            "wall_time_s": wall,
+            "real_time_factor": simulated / wall if wall > 0 else None,
+            "lines": lines,
+            "max_offset": float(offset.max()) if n else 0.0,
+            "max_offset_after_ramp": float(offset[after].max()) if n and after.any() else 0.0,
+            "motions": motions, "motions_after_ramp": motions_after,
+            "mooring_loads_after_ramp": mooring,
+        }
+
+    def finish(self, status: str, message: str, wall: float, extra: dict | None = None
+               ) -> dict:
+        self.flush(status, message)
+        summary = self.summary(status, message, wall)
+        if extra:
+            summary.update(extra)
+        (self.out / SUMMARY).write_text(json.dumps(summary, indent=2))
+        return summary

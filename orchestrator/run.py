@@ -1,0 +1,172 @@
+"""``moorcosim run CASE``: one coupled run, through the FMUs (default) or in process.
+
+The run writes one folder: ``timeseries.nc``, ``summary.json``, ``run.log`` and ``plots/``.
+Ctrl-C or a unit's error stops the run cleanly: the results so far are written, the summary
+and the file's attributes say where (simulated time) and why it stopped, and the command exits
+non-zero.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from moorcosim.cases import Case, load_case
+from moorcosim.errors import MoorcosimError
+
+from .coupling import CouplingLoop
+from .progress import Progress
+from .recorder import Recorder
+from .setup import prepare
+from .units import DirectLine, DirectVessel
+
+MODES = ("fmu", "inprocess")
+
+
+@dataclass
+class RunResult:
+    status: str  # "completed" | "interrupted" | "failed"
+    message: str
+    stopped_at: float
+    out_dir: Path
+    summary: dict
+
+
+def _logger(out_dir: Path, name: str) -> logging.Logger:
+    log = logging.getLogger(f"moorcosim.run.{name}.{id(out_dir)}")
+    log.setLevel(logging.INFO)
+    log.propagate = False
+    for h in list(log.handlers):
+        log.removeHandler(h)
+    fh = logging.FileHandler(out_dir / "run.log", mode="w")
+    fh.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    log.addHandler(fh)
+    return log
+
+
+def build_units(case: Case, mode: str, log: logging.Logger, fmu_cache: Path | None = None):
+    """The vessel and line units of a case, in process or through the FMUs."""
+    vsetup, lsetups = prepare(case)
+    if mode == "inprocess":
+        vessel = DirectVessel(vsetup)
+        pos0, _ = vessel.initial()
+        lines = [DirectLine(ls, pos0[i]) for i, ls in enumerate(lsetups)]
+        return vessel, lines
+    if mode != "fmu":
+        raise ValueError(f"mode = {mode!r}: must be one of {MODES}")
+    from .fmu_units import FmuLine, FmuVessel, prepare_fmus
+
+    fmus = prepare_fmus(fmu_cache, log)
+    vessel = FmuVessel(fmus["Vessel"], vsetup, log)
+    pos0, _ = vessel.initial()
+    lines = [FmuLine(fmus["MooringLine"], ls, pos0[i], log) for i, ls in enumerate(lsetups)]
+    return vessel, lines
+
+
+def run_case(case: Case, out_dir: str | Path, mode: str = "fmu", progress: bool = True,
+             fmu_cache: Path | None = None, flush_seconds: float = 60.0,
+             stop_after: float | None = None) -> RunResult:
+    """Run ``case`` and write its results folder. ``stop_after`` (simulated seconds) stops the
+    run early as an interruption would (for tests)."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    log = _logger(out, case.name)
+    sim = case.simulation
+    log.info("case %s (%s): %s, %d lines, duration %g s, dt %g s, %s coupling, mode %s",
+             case.name, case.path, case.description, len(case.lines), sim.duration, sim.dt,
+             sim.coupling, mode)
+    start = time.monotonic()
+    vessel = lines = None
+    recorder = None
+    bar = Progress(case.name, sim.duration, enabled=progress)
+    status, message, t_stop = "failed", "", 0.0
+    try:
+        vessel, lines = build_units(case, mode, log, fmu_cache)
+        loop = CouplingLoop(vessel, lines, sim.dt, sim.coupling)
+        recorder = Recorder(out, case, [ln.name for ln in lines], flush_seconds)
+        recorder.sample(0.0, vessel, lines)
+        recorder.shape(0.0, lines)
+        recorder.track_tension(0.0, loop.forces)
+        out_every, shape_every = sim.output_every, sim.shape_every
+        n_steps = sim.n_steps
+        if stop_after is not None:
+            n_steps = min(n_steps, int(round(stop_after / sim.dt)))
+        for k in range(1, n_steps + 1):
+            loop.step()
+            t = k * sim.dt
+            recorder.track_tension(t, loop.forces)
+            if k % out_every == 0:
+                recorder.sample(t, vessel, lines)
+                bar.update(t)
+            if k % shape_every == 0:
+                recorder.shape(t, lines)
+        t_stop = loop.time
+        if n_steps < sim.n_steps:
+            status, message = "interrupted", f"stopped on request at t = {t_stop:g} s"
+        else:
+            status, message = "completed", f"completed at t = {t_stop:g} s"
+    except KeyboardInterrupt:
+        t_stop = loop.time if recorder is not None else 0.0
+        status, message = "interrupted", f"interrupted (Ctrl-C) at t = {t_stop:g} s"
+    except MoorcosimError as exc:
+        t_stop = loop.time if recorder is not None else 0.0
+        status, message = "failed", f"stopped at t = {t_stop:g} s: {exc}"
+    wall = time.monotonic() - start
+    log.info(message)
+    summary = {}
+    if recorder is not None:
+        if recorder.time[recorder.n - 1] < t_stop - 1e-9:
+            recorder.sample(t_stop, vessel, lines)  # the last state, off the sample grid
+        summary = recorder.finish(status, message, wall, extra={"mode": mode})
+        log.info("results: %s", out)
+    else:
+        (out / "summary.json").write_text(json.dumps(
+            {"case": case.name, "status": status, "message": message, "mode": mode}, indent=2))
+    for unit in [*(lines or []), *([vessel] if vessel is not None else [])]:
+        try:
+            unit.close()
+        except Exception as exc:  # closing must not hide the run's own outcome
+            log.warning("closing %s: %s", getattr(unit, "name", "vessel"), exc)
+    bar.done(t_stop, status)
+    return RunResult(status, message, t_stop, out, summary)
+
+
+# ----------------------------------------------------------------------------------- CLI
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("case", help="case file (TOML)")
+    p.add_argument("--duration", type=float, help="override the simulated time, s")
+    p.add_argument("--dt", type=float, help="override the communication step, s")
+    p.add_argument("--out", help="results folder (default results/<case name>)")
+    p.add_argument("--mode", choices=MODES, default="fmu",
+                   help="fmu: co-simulation through the FMUs (default); inprocess: the same "
+                        "models called directly")
+    p.add_argument("--no-plots", action="store_true", help="skip the plots")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        case = load_case(args.case)
+        if args.dt is not None:
+            case = case.with_simulation(dt=args.dt, line_dt=min(args.dt,
+                                                                case.simulation.line_dt))
+        if args.duration is not None:
+            case = case.with_simulation(duration=args.duration)
+    except MoorcosimError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    out = Path(args.out) if args.out else Path("results") / case.name
+    result = run_case(case, out, mode=args.mode, progress=not args.quiet)
+    print(result.message)
+    if not args.no_plots and result.summary:
+        from .plots import plot_results
+
+        paths = plot_results(out)
+        print(f"plots: {out / 'plots'} ({len(paths)} files)")
+    print(f"results: {out}")
+    return 0 if result.status == "completed" else 1

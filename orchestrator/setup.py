@@ -1,0 +1,90 @@
+"""From a case to what every runner needs: the vessel's arguments and each line's definition.
+
+Shared by the FMU co-simulation and the in-process runner, so both start from identical inputs.
+A line's definition is the line file with the case's overrides (bearing of the anchor,
+pretension); its initial fairlead is the vessel's fairlead at t = 0, known only once the vessel
+is set up (the line FMU takes it as the start values of its fairlead inputs).
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from dataclasses import dataclass
+
+import numpy as np
+
+from moorcosim.cases import Case
+from moorcosim.mooring.linefile import line_from_dict
+from moorcosim.schema import parse_text
+from moorcosim.vessel.definition import VesselDefinition, load_vessel
+from moorcosim.vessel.environment import Environment
+from moorcosim.vessel.model import VesselState
+
+
+@dataclass(frozen=True)
+class VesselSetup:
+    definition: VesselDefinition
+    file: str
+    table_file: str  # "" = the vessel file's own
+    environment: Environment
+    fairleads_hull: np.ndarray  # (n, 3): x from midship, y, z from the waterline
+    fairleads_body: np.ndarray  # (n, 3): from G (what the Vessel model takes)
+    initial_state: VesselState
+    mooring_3d: bool
+
+
+@dataclass(frozen=True)
+class LineSetup:
+    name: str
+    data: dict  # the line file with the case's overrides, without [fairlead]
+    dt_internal: float
+    current_speed: float
+    current_dir: float
+    ramp_time: float
+    planar: bool
+
+    def text(self) -> str:
+        """The line definition as JSON text (the line FMU's ``line_file`` parameter)."""
+        return json.dumps(self.data)
+
+    def definition(self, fairlead: np.ndarray):
+        return line_from_dict(self.data, source=f"line {self.name}",
+                              fairlead=tuple(float(c) for c in fairlead))
+
+
+def prepare(case: Case) -> tuple[VesselSetup, list[LineSetup]]:
+    env = case.environment
+    vd = load_vessel(case.vessel.file)
+    hull = np.array([ln.fairlead_hull for ln in case.lines], dtype=float)
+    body = np.array([vd.fairlead_from_hull(*p) for p in hull], dtype=float)
+    vessel = VesselSetup(
+        definition=vd, file=case.vessel.file, table_file=case.vessel.table_file,
+        environment=Environment(
+            wave_height=env.wave_height, wave_lambda_over_L=env.wave_lambda_over_L,
+            wave_period=env.wave_period, wave_dir=env.wave_dir, wind_speed=env.wind_speed,
+            wind_dir=env.wind_dir, current_speed=env.current_speed,
+            current_dir=env.current_dir, ramp_time=env.ramp_time,
+            ramp_directions=env.ramp_directions),
+        fairleads_hull=hull, fairleads_body=body,
+        initial_state=VesselState(x=case.vessel.x, y=case.vessel.y, psi=case.vessel.heading),
+        mooring_3d=case.vessel.mooring_3d)
+    lines = []
+    for spec in case.lines:
+        with open(spec.file) as f:
+            data = parse_text(f.read(), spec.file)
+        data = copy.deepcopy(data)
+        data.pop("fairlead", None)
+        if spec.bearing_deg is not None or spec.pretension is not None:
+            pre = data.setdefault("pretension", {})
+            if not pre and "anchor" in data:
+                data["anchor"].pop("x", None)
+                data["anchor"].pop("y", None)
+            if spec.bearing_deg is not None:
+                pre["bearing_deg"] = spec.bearing_deg
+            if spec.pretension is not None:
+                pre["horizontal"] = spec.pretension
+        lines.append(LineSetup(name=spec.name, data=data, dt_internal=case.simulation.line_dt,
+                               current_speed=env.current_speed, current_dir=env.current_dir,
+                               ramp_time=env.ramp_time, planar=case.simulation.lines_2d))
+    return vessel, lines

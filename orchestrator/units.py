@@ -1,0 +1,117 @@
+"""Simulation units: the vessel and the lines behind one small interface.
+
+The coupling loop (``coupling.py``) talks to units only; two implementations exist:
+``DirectVessel``/``DirectLine`` here (the model objects called in process, no FMI) and
+``FmuVessel``/``FmuLine`` in ``fmu_units.py`` (the FMUs through fmpy). Both follow the same
+protocol, so the two runners differ only in how a unit is reached.
+
+Recorded channels (the order of the arrays ``record`` fills):
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+
+from moorcosim.mooring import MooringLine
+from moorcosim.vessel.model import Vessel
+
+from .setup import LineSetup, VesselSetup
+
+MOTIONS = ("x", "y", "z", "roll", "pitch", "yaw", "u", "v", "r")
+MOTION_UNITS = ("m", "m", "m", "rad", "rad", "rad", "m/s", "m/s", "rad/s")
+LOADS = tuple(f"{c}_{src}" for src in ("hull", "wind", "drift", "mooring")
+              for c in ("X", "Y", "N"))
+LOAD_UNITS = tuple(u for _ in range(4) for u in ("N", "N", "N.m"))
+LINE_CHANNELS = ("Fx", "Fy", "Fz", "tension_fairlead", "tension_anchor", "anchor_x",
+                 "anchor_y", "laid_length", "iterations")
+LINE_UNITS = ("N", "N", "N", "N", "N", "m", "m", "m", "1")
+
+
+class VesselUnit(Protocol):
+    n_fairleads: int
+
+    def initial(self) -> tuple[np.ndarray, np.ndarray]:
+        """Fairlead positions and velocities (n, 3) at the initial state (copies)."""
+
+    def step(self, t: float, dt: float, forces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Advance t -> t + dt under the fairlead forces; positions, velocities at t + dt."""
+
+    def record(self, motions: np.ndarray, loads: np.ndarray) -> None:
+        """Fill MOTIONS and LOADS (body frame X, Y, N of hull, wind, drift, mooring)."""
+
+    def close(self) -> None: ...
+
+
+class LineUnit(Protocol):
+    name: str
+
+    def force(self) -> np.ndarray:
+        """Force on the vessel (3,) at the current time."""
+
+    def step(self, t: float, dt: float, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
+        """Advance t -> t + dt, fairlead along pos + vel (tau - t); returns the force."""
+
+    def record(self, out: np.ndarray) -> None:
+        """Fill LINE_CHANNELS."""
+
+    def shape(self) -> np.ndarray:
+        """Node positions (n_nodes, 3), anchor first."""
+
+    def close(self) -> None: ...
+
+
+class DirectVessel:
+    """The ``Vessel`` model in process."""
+
+    def __init__(self, setup: VesselSetup) -> None:
+        self.model = Vessel(setup.definition, setup.table_file or None, setup.environment,
+                            fairleads=setup.fairleads_body, initial_state=setup.initial_state,
+                            mooring_3d=setup.mooring_3d)
+        self.n_fairleads = self.model.n_fairleads
+
+    def initial(self):
+        pos, vel = self.model.evaluate()
+        return pos.copy(), vel.copy()
+
+    def step(self, t, dt, forces):
+        return self.model.step(t, dt, forces)
+
+    def record(self, motions, loads):
+        s = self.model.outputs()
+        motions[:] = [s[n] for n in MOTIONS]
+        ld = self.model.loads
+        loads[:] = np.concatenate([ld[src] for src in ("hull", "wind", "drift", "mooring")])
+
+    def close(self):
+        pass
+
+
+class DirectLine:
+    """A ``MooringLine`` in process."""
+
+    def __init__(self, setup: LineSetup, fairlead: np.ndarray, start_time: float = 0.0) -> None:
+        self.name = setup.name
+        self.model = MooringLine(setup.definition(fairlead), dt_internal=setup.dt_internal,
+                                 current_speed=setup.current_speed,
+                                 current_dir=setup.current_dir, ramp_time=setup.ramp_time,
+                                 planar=setup.planar, start_time=start_time)
+
+    def force(self):
+        return self.model.force
+
+    def step(self, t, dt, pos, vel):
+        return self.model.step(t, dt, pos, vel)
+
+    def record(self, out):
+        m = self.model
+        f = m.force
+        out[:] = (f[0], f[1], f[2], m.tension_fairlead, m.tension_anchor,
+                  *m.anchor_position[:2], m.laid_length, m.iterations)
+
+    def shape(self):
+        return self.model.positions
+
+    def close(self):
+        pass

@@ -1,0 +1,16 @@
+"""Case files: schema, loading and validation (docs/cases.md)."""
+
+from .casefile import (
+    Case,
+    EnvironmentSpec,
+    LineSpec,
+    SimulationSpec,
+    VesselSpec,
+    case_from_dict,
+    list_cases,
+    load_case,
+    shipped,
+)
+
+__all__ = ["Case", "EnvironmentSpec", "LineSpec", "SimulationSpec", "VesselSpec",
+           "case_from_dict", "list_cases", "load_case", "shipped"]

@@ -1,0 +1,286 @@
+"""Case files: one coupled run (vessel, lines, environment, simulation settings), validated.
+
+Schema (TOML; keys in degrees and knots say so; SI otherwise). Paths are relative to the case
+file; a bare name such as ``table51`` or ``esso_osaka`` means the file shipped with the package
+(``moorcosim/data/lines``, ``moorcosim/data/vessels``). See docs/cases.md.
+
+```toml
+name = "SP-26"
+description = "..."
+source = "thesis 3.5.3, Table 3.6"
+
+[vessel]
+file = "esso_osaka"          # vessel file (default: the shipped ESSO OSAKA)
+table_file = ""              # hydrodynamic tables; "" = the vessel file's own
+x = 0.0                      # initial position of G (m) and heading (deg)
+y = 0.0
+heading_deg = 0.0
+mooring_3d = false           # vertical fairlead forces and full moments on heave/roll/pitch
+
+[environment]
+wave_height = 2.0            # m (regular waves)
+wave_lambda_over_L = 1.0     # or wave_period = ... (s, > 0 wins)
+wave_dir_deg = 30.0          # directions: where it comes FROM, earth frame, from x0, CCW
+wind_speed = 10.0            # m/s
+wind_dir_deg = 0.0
+current_speed_kn = 1.0       # or current_speed = ... (m/s)
+current_dir_deg = 30.0
+ramp_time = 5500.0           # s, loads rise over this time (thesis 3.5.1)
+ramp_directions = false
+
+[simulation]
+duration = 17100.0           # s
+dt = 0.01                    # communication step, s
+line_dt = 0.01               # internal step of the lines; dt must be a multiple
+coupling = "gauss-seidel"    # or "jacobi"
+output_interval = 1.0        # s between recorded samples
+shape_interval = 100.0       # s between recorded line shapes
+lines_2d = false             # the 2-D line model of thesis 4.5 for every line
+
+[[lines]]
+name = "line1"
+file = "../lines/chapter3.toml"
+fairlead = [160.0, 0.0, -22.05]   # hull coordinates: x from midship (+ forward), y from the
+                                  # centreline (+ port), z from the waterline (+ up)
+bearing_deg = 0.0                 # direction fairlead -> anchor at t = 0 (earth), overrides
+                                  # the line file's [pretension] bearing
+pretension = 23000.0              # optional: the line file's [pretension] horizontal, N
+```
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from importlib import resources
+from pathlib import Path
+
+from ..errors import InputError
+from ..schema import FieldReader, parse_text
+
+KNOT = 1852.0 / 3600.0
+COUPLINGS = ("gauss-seidel", "jacobi")
+
+
+@dataclass(frozen=True)
+class VesselSpec:
+    file: str  # resolved path
+    table_file: str = ""  # resolved path or "" (the vessel file's own)
+    x: float = 0.0
+    y: float = 0.0
+    heading: float = 0.0  # rad
+    mooring_3d: bool = False
+
+
+@dataclass(frozen=True)
+class EnvironmentSpec:
+    wave_height: float = 0.0
+    wave_lambda_over_L: float = 1.0
+    wave_period: float = 0.0
+    wave_dir: float = 0.0  # rad, coming from
+    wind_speed: float = 0.0
+    wind_dir: float = 0.0
+    current_speed: float = 0.0  # m/s at the surface
+    current_dir: float = 0.0
+    ramp_time: float = 0.0
+    ramp_directions: bool = False
+
+
+@dataclass(frozen=True)
+class SimulationSpec:
+    duration: float = 600.0
+    dt: float = 0.01
+    line_dt: float = 0.01
+    coupling: str = "gauss-seidel"
+    output_interval: float = 1.0
+    shape_interval: float = 100.0
+    lines_2d: bool = False
+
+    @property
+    def n_steps(self) -> int:
+        return int(round(self.duration / self.dt))
+
+    @property
+    def output_every(self) -> int:
+        return max(1, int(round(self.output_interval / self.dt)))
+
+    @property
+    def shape_every(self) -> int:
+        return max(1, int(round(self.shape_interval / self.dt)))
+
+
+@dataclass(frozen=True)
+class LineSpec:
+    name: str
+    file: str  # resolved path
+    fairlead_hull: tuple[float, float, float]  # x from midship, y, z from the waterline
+    bearing_deg: float | None = None
+    pretension: float | None = None
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    vessel: VesselSpec
+    environment: EnvironmentSpec
+    simulation: SimulationSpec
+    lines: tuple[LineSpec, ...]
+    description: str = ""
+    source: str = ""
+    path: str = ""
+    raw: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def with_simulation(self, **changes) -> Case:
+        """The same case with some simulation settings changed (validated again)."""
+        sim = replace(self.simulation, **{k: v for k, v in changes.items() if v is not None})
+        _check_simulation(sim, FieldReader(self.path))
+        return replace(self, simulation=sim)
+
+
+_TOP = {"name", "description", "source", "vessel", "environment", "simulation", "lines"}
+_VESSEL = {"file", "table_file", "x", "y", "heading_deg", "mooring_3d"}
+_ENV = {"wave_height", "wave_lambda_over_L", "wave_period", "wave_dir_deg", "wind_speed",
+        "wind_dir_deg", "current_speed", "current_speed_kn", "current_dir_deg", "ramp_time",
+        "ramp_directions"}
+_SIM = {"duration", "dt", "line_dt", "coupling", "output_interval", "shape_interval",
+        "lines_2d"}
+_LINE = {"name", "file", "fairlead", "bearing_deg", "pretension"}
+
+
+def shipped(kind: str, name: str) -> Path | None:
+    """A file shipped with the package (``kind`` = "lines" or "vessels"), by bare name."""
+    p = Path(str(resources.files("moorcosim") / "data" / kind / f"{name}.toml"))
+    return p if p.is_file() else None
+
+
+def _resolve(r: FieldReader, key: str, value: str, base: Path, kind: str) -> str:
+    candidate = (base / value).resolve()
+    if candidate.is_file():
+        return str(candidate)
+    bare = shipped(kind, value) if "/" not in value and not value.endswith(".toml") else None
+    if bare is not None:
+        return str(bare)
+    raise r.fail(key, value, f"no such file (relative to {base}) and no shipped {kind[:-1]} "
+                             "of that name")
+
+
+def load_case(path: str | Path) -> Case:
+    """Read and validate a case file."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise InputError("case", str(path), f"cannot be read: {exc.strerror}") from exc
+    return case_from_dict(parse_text(text, str(path)), source=str(path), base=path.parent)
+
+
+def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = None) -> Case:
+    r = FieldReader(source)
+    base = Path(base) if base is not None else Path.cwd()
+    r.no_unknown(data, _TOP, "")
+    name = r.string(data, "name", "") or Path(source).stem
+
+    v = r.table(data, "vessel", _VESSEL, required=False) or {}
+    vfile = r.string(v, "file", "vessel", "esso_osaka")
+    tfile = r.string(v, "table_file", "vessel", "")
+    vessel = VesselSpec(
+        file=_resolve(r, "vessel.file", vfile, base, "vessels"),
+        table_file=str((base / tfile).resolve()) if tfile else "",
+        x=r.number(v, "x", "vessel", default=0.0), y=r.number(v, "y", "vessel", default=0.0),
+        heading=math.radians(r.number(v, "heading_deg", "vessel", default=0.0)),
+        mooring_3d=r.boolean(v, "mooring_3d", "vessel", False))
+    if tfile and not Path(vessel.table_file).is_file():
+        raise r.fail("vessel.table_file", tfile, f"no such file (relative to {base})")
+
+    e = r.table(data, "environment", _ENV, required=False) or {}
+    if "current_speed" in e and "current_speed_kn" in e:
+        raise r.fail("environment.current_speed_kn", e["current_speed_kn"],
+                     "give current_speed (m/s) or current_speed_kn, not both")
+    current = (r.number(e, "current_speed_kn", "environment", nonnegative=True) * KNOT
+               if "current_speed_kn" in e else
+               r.number(e, "current_speed", "environment", default=0.0, nonnegative=True))
+    env = EnvironmentSpec(
+        wave_height=r.number(e, "wave_height", "environment", default=0.0, nonnegative=True),
+        wave_lambda_over_L=r.number(e, "wave_lambda_over_L", "environment", default=1.0,
+                                    positive=True),
+        wave_period=r.number(e, "wave_period", "environment", default=0.0, nonnegative=True),
+        wave_dir=math.radians(r.number(e, "wave_dir_deg", "environment", default=0.0)),
+        wind_speed=r.number(e, "wind_speed", "environment", default=0.0, nonnegative=True),
+        wind_dir=math.radians(r.number(e, "wind_dir_deg", "environment", default=0.0)),
+        current_speed=current,
+        current_dir=math.radians(r.number(e, "current_dir_deg", "environment", default=0.0)),
+        ramp_time=r.number(e, "ramp_time", "environment", default=0.0, nonnegative=True),
+        ramp_directions=r.boolean(e, "ramp_directions", "environment", False))
+
+    s = r.table(data, "simulation", _SIM, required=False) or {}
+    dt = r.number(s, "dt", "simulation", default=0.01, positive=True)
+    coupling = r.string(s, "coupling", "simulation", "gauss-seidel")
+    if coupling not in COUPLINGS:
+        raise r.fail("simulation.coupling", coupling, f"must be one of {', '.join(COUPLINGS)}")
+    sim = SimulationSpec(
+        duration=r.number(s, "duration", "simulation", default=600.0, positive=True), dt=dt,
+        line_dt=r.number(s, "line_dt", "simulation", default=dt, positive=True),
+        coupling=coupling,
+        output_interval=r.number(s, "output_interval", "simulation", default=1.0,
+                                 positive=True),
+        shape_interval=r.number(s, "shape_interval", "simulation", default=100.0,
+                                positive=True),
+        lines_2d=r.boolean(s, "lines_2d", "simulation", False))
+    _check_simulation(sim, r)
+
+    raw_lines = data.get("lines")
+    if not isinstance(raw_lines, list) or not raw_lines:
+        raise r.fail("lines", raw_lines, "must be a non-empty array of tables [[lines]]")
+    lines = []
+    names = set()
+    for i, ln in enumerate(raw_lines, start=1):
+        p = f"lines[{i}]"
+        if not isinstance(ln, dict):
+            raise r.fail(p, ln, "must be a table")
+        r.no_unknown(ln, _LINE, p)
+        lname = r.string(ln, "name", p, f"line{i}")
+        if lname in names:
+            raise r.fail(f"{p}.name", lname, "line names must be unique")
+        names.add(lname)
+        fl = ln.get("fairlead")
+        if (not isinstance(fl, list) or len(fl) != 3
+                or not all(isinstance(c, int | float) and not isinstance(c, bool)
+                           and math.isfinite(c) for c in fl)):
+            raise r.fail(f"{p}.fairlead", fl, "must be [x, y, z] in hull coordinates (m)")
+        lines.append(LineSpec(
+            name=lname, file=_resolve(r, f"{p}.file", r.string(ln, "file", p, "table51"), base,
+                                      "lines"),
+            fairlead_hull=tuple(float(c) for c in fl),
+            bearing_deg=r.number(ln, "bearing_deg", p, default=None),
+            pretension=r.number(ln, "pretension", p, default=None, positive=True)))
+    if len(lines) > 12:
+        raise r.fail("lines", f"{len(lines)} lines", "the vessel FMU takes at most 12")
+    return Case(name=name, vessel=vessel, environment=env, simulation=sim, lines=tuple(lines),
+                description=r.string(data, "description", ""),
+                source=r.string(data, "source", ""), path=source, raw=data)
+
+
+def _check_simulation(sim: SimulationSpec, r: FieldReader) -> None:
+    for key in ("duration", "dt", "line_dt", "output_interval", "shape_interval"):
+        v = getattr(sim, key)
+        if not (math.isfinite(v) and v > 0):
+            raise r.fail(f"simulation.{key}", v, "must be a finite number > 0")
+    ratio = sim.dt / sim.line_dt
+    if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
+        raise r.fail("simulation.line_dt", sim.line_dt,
+                     f"the communication step dt = {sim.dt} must be a whole multiple of it")
+    ratio = sim.output_interval / sim.dt
+    if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
+        raise r.fail("simulation.output_interval", sim.output_interval,
+                     f"must be a whole multiple of dt = {sim.dt}")
+
+
+def list_cases(folder: str | Path) -> list[Path]:
+    """Case files below ``folder`` (sorted), skipping line files and sweep files."""
+    folder = Path(folder)
+    out = []
+    for p in sorted(folder.rglob("*.toml")):
+        if "lines" in p.relative_to(folder).parts or p.name.startswith("sweep"):
+            continue
+        out.append(p)
+    return out
