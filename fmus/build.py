@@ -26,7 +26,7 @@ import zipfile
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-ADAPTERS = {"MooringLine": "mooring_line.py"}
+ADAPTERS = {"MooringLine": "mooring_line.py", "Vessel": "vessel.py"}
 """FMU model name -> adapter file in this folder."""
 
 # unit -> SI base-unit exponents (FMI 2.0 BaseUnit attributes)

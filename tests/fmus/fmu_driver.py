@@ -24,10 +24,10 @@ OUTPUTS = ["Fx", "Fy", "Fz", "tension_fairlead", "tension_anchor", "anchor_pos_x
 STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
 
 
-class FmuLine:
-    """One MooringLine FMU instance driven through fmpy, with its log captured."""
+class FmuInstance:
+    """One FMU instance driven through fmpy, with its log messages captured."""
 
-    def __init__(self, fmu_path: Path, unzipdir: Path | None = None, name: str = "line"):
+    def __init__(self, fmu_path: Path, unzipdir: Path | None = None, name: str = "fmu"):
         self.md = read_model_description(str(fmu_path))
         self.dir = unzipdir or extract(str(fmu_path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
@@ -46,34 +46,22 @@ class FmuLine:
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
                              instanceName=name)
         self.fmu.instantiate(callbacks=cb, loggingOn=True)
-        self.ivr = [self.vr[n] for n in INPUTS]
-        self.ovr = [self.vr[n] for n in OUTPUTS]
 
     def initialize(self, start_time: float = 0.0, strings: dict | None = None,
-                   reals: dict | None = None, booleans: dict | None = None) -> str:
+                   reals: dict | None = None, booleans: dict | None = None,
+                   integers: dict | None = None) -> str:
         """Set parameters and input start values, initialise; returns the worst status."""
         self.fmu.setupExperiment(startTime=start_time)
         for name, value in (strings or {}).items():
             self.fmu.setString([self.vr[name]], [str(value)])
+        for name, value in (integers or {}).items():
+            self.fmu.setInteger([self.vr[name]], [int(value)])
         for name, value in (reals or {}).items():
             self.fmu.setReal([self.vr[name]], [float(value)])
         for name, value in (booleans or {}).items():
             self.fmu.setBoolean([self.vr[name]], [bool(value)])
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
-        return "OK"
-
-    def outputs(self) -> np.ndarray:
-        return np.array(self.fmu.getReal(self.ovr))
-
-    def step(self, t: float, dt: float, pos, vel) -> str:
-        """Set the fairlead inputs and do one step; returns the status name."""
-        try:
-            self.fmu.setReal(self.ivr, [*pos, *vel])
-            self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=dt)
-        except Exception as exc:  # fmpy raises FMICallException on a non-OK status
-            status = getattr(exc, "status", None)
-            return STATUS[status] if status is not None else f"EXCEPTION {exc}"
         return "OK"
 
     def errors(self) -> list[str]:
@@ -84,3 +72,64 @@ class FmuLine:
             self.fmu.terminate()
         finally:
             self.fmu.freeInstance()
+
+
+def _status(exc: Exception) -> str:
+    status = getattr(exc, "status", None)  # fmpy raises FMICallException on a non-OK status
+    return STATUS[status] if status is not None else f"EXCEPTION {exc}"
+
+
+class FmuLine(FmuInstance):
+    """One MooringLine FMU instance driven through fmpy, with its log captured."""
+
+    def __init__(self, fmu_path: Path, unzipdir: Path | None = None, name: str = "line"):
+        super().__init__(fmu_path, unzipdir, name)
+        self.ivr = [self.vr[n] for n in INPUTS]
+        self.ovr = [self.vr[n] for n in OUTPUTS]
+
+    def outputs(self) -> np.ndarray:
+        return np.array(self.fmu.getReal(self.ovr))
+
+    def step(self, t: float, dt: float, pos, vel) -> str:
+        """Set the fairlead inputs and do one step; returns the status name."""
+        try:
+            self.fmu.setReal(self.ivr, [*pos, *vel])
+            self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=dt)
+        except Exception as exc:
+            return _status(exc)
+        return "OK"
+
+
+VESSEL_MAX_FAIRLEADS = 12
+VESSEL_INPUTS = [f"fairlead{k}_F{c}" for k in range(1, VESSEL_MAX_FAIRLEADS + 1) for c in "xyz"]
+
+
+class FmuVessel(FmuInstance):
+    """One Vessel FMU instance: all 36 force inputs in one setReal, all Real outputs (in the
+    model description's order, ``self.output_names``) in one getReal."""
+
+    def __init__(self, fmu_path: Path, unzipdir: Path | None = None, name: str = "vessel"):
+        super().__init__(fmu_path, unzipdir, name)
+        self.output_names = [v.name for v in self.md.modelVariables
+                             if v.causality == "output" and v.type == "Real"]
+        self.ivr = [self.vr[n] for n in VESSEL_INPUTS]
+        self.ovr = [self.vr[n] for n in self.output_names]
+
+    def outputs(self) -> np.ndarray:
+        return np.array(self.fmu.getReal(self.ovr))
+
+    def output(self, name: str) -> float:
+        return self.fmu.getReal([self.vr[name]])[0]
+
+    def step(self, t: float, dt: float, forces) -> str:
+        """Set the fairlead forces ((n, 3), earth frame, N; the rest zero), do one step;
+        returns the status name."""
+        values = np.zeros((VESSEL_MAX_FAIRLEADS, 3))
+        f = np.asarray(forces, dtype=float).reshape(-1, 3)
+        values[:len(f)] = f
+        try:
+            self.fmu.setReal(self.ivr, values.ravel().tolist())
+            self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=dt)
+        except Exception as exc:
+            return _status(exc)
+        return "OK"

@@ -564,6 +564,25 @@ class Vessel:
                 "u": float(s[IU]), "v": float(s[IV]), "r": float(s[IR])}
 
     @property
+    def state_vector(self) -> np.ndarray:
+        """The twelve states (``STATE_NAMES`` order) as a read-only view of the internal
+        buffer, updated in place by step, set_state and the state setter (for the FMU's
+        output path: no copy, no allocation)."""
+        view = self._W[0].view()
+        view.flags.writeable = False
+        return view
+
+    @property
+    def load_record(self) -> np.ndarray:
+        """The raw loads record behind :attr:`loads` as a read-only view (``N_LOADS``
+        values, updated in place): X, Y, N of each of ``LOAD_NAMES`` (body frame, about G),
+        then wave excitation and mooring heave F, roll K, pitch M at ``L_VERT`` and
+        ``L_VMOOR``, the ramp factor at ``L_RAMP``, mu at ``L_MU`` and beta* at ``L_BETA``."""
+        view = self._loads.view()
+        view.flags.writeable = False
+        return view
+
+    @property
     def loads(self) -> dict[str, np.ndarray]:
         """Force breakdown (X, Y, N; body frame, about G) at the start of the last step."""
         ld = self._loads

@@ -1,0 +1,380 @@
+"""The Vessel FMU: validity, equality with the direct model, state, unused fairleads, errors,
+a second master."""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.validation import validate_fmu
+from fmu_driver import VESSEL_INPUTS, FmuVessel
+from moorcosim_fmus.build import build_fmu
+
+from moorcosim.vessel import (
+    LOAD_NAMES,
+    Environment,
+    Vessel,
+    VesselState,
+    default_vessel_path,
+    load_vessel,
+)
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "vessel"))
+from vessel_tables import write_table  # noqa: E402
+
+DT = 0.05
+ESSO = load_vessel(default_vessel_path())
+D = ESSO.d
+# four fairleads given as the thesis gives them: from midship, centreline, waterline (m)
+HULL_FAIRLEADS = [(160.0, 0.0, -D), (160.0, 10.0, -D), (-150.0, -20.0, 5.0), (0.0, 26.5, 0.0)]
+ENV = {"wave_height": 4.0, "wave_lambda_over_L": 0.8, "wave_dir": math.radians(30),
+       "wind_speed": 15.0, "wind_dir": math.radians(45), "current_speed": 1852 / 3600,
+       "current_dir": math.radians(20), "ramp_time": 50.0}
+INITIAL = {"initial_x": 5.0, "initial_y": -3.0, "initial_z": 0.1, "initial_roll": 0.01,
+           "initial_pitch": -0.002, "initial_yaw": 0.1, "initial_u": 0.05, "initial_v": -0.02,
+           "initial_r": 1e-4, "initial_heave_rate": 0.01, "initial_roll_rate": 0.001,
+           "initial_pitch_rate": 0.0}
+OPTIONS = {"ramp_directions": True, "mooring_3d": True, "roll_yaw_coupling": True,
+           "surge_drift": True}
+
+
+@pytest.fixture(scope="module")
+def fmu_path(tmp_path_factory) -> Path:
+    return build_fmu("Vessel", tmp_path_factory.mktemp("fmus"))
+
+
+@pytest.fixture(scope="module")
+def unzipped(fmu_path, tmp_path_factory) -> Path:
+    return Path(extract(str(fmu_path), unzipdir=str(tmp_path_factory.mktemp("unzipped"))))
+
+
+@pytest.fixture(scope="module")
+def table(tmp_path_factory) -> str:
+    return str(write_table(tmp_path_factory.mktemp("tables") / "coupled.nc", coupled=True))
+
+
+def fairlead_parameters(hull) -> dict[str, float]:
+    return {f"fairlead{k}_{ax}": value for k, p in enumerate(hull, start=1)
+            for ax, value in zip(("xb", "yb", "zb"), p, strict=True)}
+
+
+def direct_vessel(table, hull=HULL_FAIRLEADS, env=None, initial=None, options=None) -> Vessel:
+    """The same vessel built directly (the mapping written out, independent of the adapter)."""
+    initial = initial or {}
+    state = VesselState(**{s: initial.get(f"initial_{n}", 0.0) for n, s in (
+        ("x", "x"), ("y", "y"), ("z", "heave"), ("roll", "roll"), ("pitch", "pitch"),
+        ("yaw", "psi"), ("u", "u"), ("v", "v"), ("r", "r"), ("heave_rate", "heave_rate"),
+        ("roll_rate", "roll_rate"), ("pitch_rate", "pitch_rate"))})
+    options = dict(options or {})
+    ramp_directions = options.pop("ramp_directions", False)
+    fl = np.array([ESSO.fairlead_from_hull(*p) for p in hull]).reshape(-1, 3)
+    return Vessel(ESSO, table, Environment(**(env or {}), ramp_directions=ramp_directions),
+                  fairleads=fl, initial_state=state, **options)
+
+
+def direct_outputs(v: Vessel, names: list[str]) -> np.ndarray:
+    """Every Real output of the FMU, by name, from the Vessel's public API."""
+    out = dict(v.outputs())
+    s = v.state
+    out.update(heave_rate=s.heave_rate, roll_rate=s.roll_rate, pitch_rate=s.pitch_rate)
+    for k in range(12):
+        for c, ax in enumerate("xyz"):
+            used = k < v.n_fairleads
+            out[f"fairlead{k + 1}_{ax}"] = v.fairlead_positions[k, c] if used else 0.0
+            out[f"fairlead{k + 1}_v{ax}"] = v.fairlead_velocities[k, c] if used else 0.0
+    loads = v.loads
+    for name in LOAD_NAMES:
+        for c, ax in enumerate("XYN"):
+            out[f"{ax}_{name}"] = loads[name][c]
+    for c, what in enumerate(("F_heave", "K_roll", "M_pitch")):
+        out[f"wave_{what}"] = loads["wave_excitation"][c]
+        out[f"mooring_{what}"] = loads["mooring_vertical"][c]
+    out.update(ramp=v.ramp, wave_heading=v.relative_wave_heading,
+               drift_angle=v.relative_drift_angle)
+    return np.array([out[n] for n in names])
+
+
+def force_history(t: float, n: int = 4) -> np.ndarray:
+    """Fairlead forces ON the vessel (earth frame, N): lines spread around, slowly varying."""
+    k = np.arange(n)
+    ang = 2 * math.pi * k / n + 0.3
+    mag = 2.3e5 * (1 + 0.4 * np.sin(0.2 * t + k))
+    return np.column_stack([mag * np.cos(ang), mag * np.sin(ang), -4e5 * (1 + 0.1 * k)])
+
+
+def worst_relative(y: np.ndarray, ref: np.ndarray) -> float:
+    return float(np.max(np.abs(y - ref) / np.maximum(np.abs(ref), 1e-300)))
+
+
+def initialised(fmu_path, unzipped, table, name, **kw) -> FmuVessel:
+    fmu = FmuVessel(fmu_path, unzipped, name)
+    fmu.initialize(strings={"table_file": table},
+                   integers={"n_fairleads": len(HULL_FAIRLEADS)},
+                   reals={**ENV, **INITIAL, **fairlead_parameters(HULL_FAIRLEADS)},
+                   booleans=OPTIONS, **kw)
+    return fmu
+
+
+# ---------------------------------------------------------------------------- validity
+def test_model_description_is_valid(fmu_path):
+    assert validate_fmu(str(fmu_path)) == []
+    md = read_model_description(str(fmu_path))
+    v = {x.name: x for x in md.modelVariables}
+    assert md.coSimulation.modelIdentifier == "Vessel"
+    assert md.coSimulation.canGetAndSetFMUstate
+    for name in ("vessel_file", "table_file"):
+        assert v[name].type == "String" and v[name].variability == "fixed"
+    assert v["n_fairleads"].type == "Integer" and v["n_fairleads"].start == "0"
+    assert v["ramp_directions"].type == "Boolean" and v["ramp_directions"].start == "false"
+    inputs = [x.name for x in md.modelVariables if x.causality == "input"]
+    assert inputs == VESSEL_INPUTS and all(v[n].unit == "N" for n in inputs)
+    required = ["x", "y", "z", "roll", "pitch", "yaw", "u", "v", "r"] + [
+        f"fairlead{k}_{q}" for k in range(1, 13) for q in ("x", "y", "z", "vx", "vy", "vz")]
+    assert {u.variable.name for u in md.outputs} >= set(required)
+    assert all(u.dependencies == [] for u in md.outputs)  # no direct feedthrough
+    assert {u.variable.name for u in md.initialUnknowns} == {u.variable.name for u in md.outputs}
+    units = {"x": "m", "yaw": "rad", "u": "m/s", "r": "rad/s", "fairlead12_vz": "m/s",
+             "fairlead1_xb": "m", "wave_dir": "rad", "current_speed": "m/s", "ramp_time": "s",
+             "N_mooring": "N.m", "X_hull": "N", "initial_r": "rad/s", "wave_period": "s"}
+    for name, unit in units.items():
+        assert v[name].unit == unit, name
+    assert v["wave_lambda_over_L"].start == "1"
+
+
+def test_outputs_after_initialisation_hold_the_initial_state(fmu_path, unzipped):
+    """Empty vessel_file: the shipped ESSO OSAKA; thesis numbers for the fairleads (Chapter 3
+    SL: 160 m forward of midship, centreline, at the keel) land where the thesis puts them."""
+    fmu = FmuVessel(fmu_path, unzipped, "init")
+    hull = [(160.0, 0.0, -D), (-150.0, 20.0, 3.0)]
+    init = {"initial_x": 12.0, "initial_y": -4.0, "initial_u": 0.1}
+    fmu.initialize(integers={"n_fairleads": 2}, reals={**fairlead_parameters(hull), **init,
+                                                       "current_speed": 0.5})
+    v = direct_vessel(None, hull, {"current_speed": 0.5}, init)
+    np.testing.assert_array_equal(fmu.outputs(), direct_outputs(v, fmu.output_names))
+    assert fmu.output("x") == 12.0 and fmu.output("u") == 0.1 and fmu.output("yaw") == 0.0
+    # at rest on an even keel the fairlead is at its hull coordinates shifted by G's x, y
+    assert fmu.output("fairlead1_x") == pytest.approx(12.0 + 160.0 - ESSO.x_G, abs=1e-12)
+    assert fmu.output("fairlead1_y") == pytest.approx(-4.0, abs=1e-12)
+    assert fmu.output("fairlead1_z") == pytest.approx(-D, abs=1e-12)
+    assert fmu.output("fairlead2_z") == pytest.approx(3.0, abs=1e-12)
+    assert fmu.output("fairlead1_vx") == pytest.approx(0.1, abs=1e-15)
+    log = " ".join(m for _, m in fmu.messages)
+    assert "ESSO OSAKA: 2 fairleads" in log and "no hydrodynamic table" in log
+    assert not fmu.errors()
+    fmu.close()
+
+
+def test_every_output_equals_the_direct_model_step_by_step(fmu_path, unzipped, table):
+    """Waves, wind, current, ramp with directions, mooring_3d, roll-yaw coupling, surge
+    drift, a non-zero initial state and four fairleads under a prescribed force history:
+    every output of the FMU equals Vessel called directly, at every step (to 1e-12)."""
+    fmu = initialised(fmu_path, unzipped, table, "compare")
+    v = direct_vessel(table, HULL_FAIRLEADS, ENV, INITIAL, OPTIONS)
+    names = fmu.output_names
+    worst = worst_relative(fmu.outputs(), direct_outputs(v, names))
+    for k in range(int(150 / DT)):
+        t = k * DT
+        f = force_history(t)
+        assert fmu.step(t, DT, f) == "OK"
+        v.step(t, DT, f)
+        worst = max(worst, worst_relative(fmu.outputs(), direct_outputs(v, names)))
+    assert worst <= 1e-12
+    # the run exercised every load: nothing of interest is identically zero
+    y = dict(zip(names, fmu.outputs(), strict=True))
+    for name in ("X_hull", "Y_wind", "N_drift", "X_drift", "N_mooring", "wave_F_heave",
+                 "mooring_M_pitch", "roll", "pitch", "z", "fairlead4_vz"):
+        assert y[name] != 0.0, name
+    assert y["ramp"] == 1.0
+    fmu.close()
+
+
+def test_state_roll_back_reproduces_the_trajectory(fmu_path, unzipped, table):
+    fmu = initialised(fmu_path, unzipped, table, "state")
+
+    def run(k0, n):
+        out = []
+        for k in range(k0, k0 + n):
+            t = k * DT
+            assert fmu.step(t, DT, force_history(t)) == "OK"
+            out.append(fmu.outputs())
+        return np.array(out)
+
+    run(0, 400)
+    saved_outputs = fmu.outputs()
+    state = fmu.fmu.getFMUstate()
+    first = run(400, 600)
+    fmu.fmu.setFMUstate(state)
+    np.testing.assert_array_equal(fmu.outputs(), saved_outputs)
+    again = run(400, 600)
+    np.testing.assert_array_equal(first, again)
+    fmu.fmu.freeFMUstate(state)
+    fmu.close()
+
+
+def test_unused_fairleads_give_zero_outputs_and_ignore_their_inputs(fmu_path, unzipped, table):
+    fmu = FmuVessel(fmu_path, unzipped, "unused")
+    hull = HULL_FAIRLEADS[:2]
+    fmu.initialize(strings={"table_file": table}, integers={"n_fairleads": 2},
+                   reals={**ENV, **fairlead_parameters(HULL_FAIRLEADS)})
+    v = direct_vessel(table, hull, ENV)
+    names = fmu.output_names
+    unused = [i for i, n in enumerate(names) if n.startswith("fairlead")
+              and int(n[8:].split("_")[0]) > 2]
+    assert len(unused) == 60
+    for k in range(200):
+        t = k * DT
+        f = np.full((12, 3), 1e7)
+        f[:2] = force_history(t, 2)
+        f[5, 1] = float("nan")  # an unused input is not looked at
+        assert fmu.step(t, DT, f) == "OK"
+        v.step(t, DT, f[:2])
+        y = fmu.outputs()
+        assert worst_relative(y, direct_outputs(v, names)) <= 1e-12
+        assert np.all(y[unused] == 0.0)
+    assert not fmu.errors()
+    fmu.close()
+
+
+# -------------------------------------------------------------------------------- errors
+def _failed(fmu: FmuVessel, *phrases: str) -> None:
+    status = fmu.step(0.0, DT, np.zeros((1, 3)))
+    assert status == "DISCARD"
+    errs = " | ".join(fmu.errors())
+    for p in phrases:
+        assert p in errs, errs
+    assert all(math.isfinite(x) for x in fmu.outputs())
+
+
+def test_broken_vessel_file(fmu_path, unzipped, tmp_path):
+    bad = tmp_path / "broken.toml"
+    bad.write_text("name = = 'x'\n[particulars\n")
+    fmu = FmuVessel(fmu_path, unzipped, "broken")
+    fmu.initialize(strings={"vessel_file": str(bad)})
+    _failed(fmu, "cannot set up the vessel", "broken.toml", "not valid TOML")
+    fmu.close()
+
+
+def test_vessel_file_with_a_bad_value(fmu_path, unzipped):
+    text = default_vessel_path().read_text().replace("L_pp = 325.0", "L_pp = -325.0")
+    fmu = FmuVessel(fmu_path, unzipped, "bad-value")
+    fmu.initialize(strings={"vessel_file": text})
+    _failed(fmu, "particulars.L_pp", "-325.0")
+    fmu.close()
+
+
+def test_negative_wave_height(fmu_path, unzipped, table):
+    fmu = FmuVessel(fmu_path, unzipped, "negative")
+    fmu.initialize(strings={"table_file": table}, reals={"wave_height": -1.0})
+    _failed(fmu, "wave_height = -1.0", ">= 0")
+    fmu.close()
+
+
+def test_too_many_fairleads(fmu_path, unzipped):
+    fmu = FmuVessel(fmu_path, unzipped, "thirteen")
+    fmu.initialize(integers={"n_fairleads": 13})
+    _failed(fmu, "n_fairleads = 13", "from 0 to 12")
+    fmu.close()
+
+
+def test_waves_without_a_table(fmu_path, unzipped):
+    fmu = FmuVessel(fmu_path, unzipped, "no-table")
+    fmu.initialize(reals={"wave_height": 2.0})
+    _failed(fmu, "table_file", "need a hydrodynamic table file")
+    fmu.close()
+
+
+def test_missing_table_file(fmu_path, unzipped, tmp_path):
+    fmu = FmuVessel(fmu_path, unzipped, "missing-table")
+    fmu.initialize(strings={"table_file": str(tmp_path / "nowhere.nc")})
+    _failed(fmu, "cannot set up the vessel", "nowhere.nc")
+    fmu.close()
+
+
+def test_non_finite_parameter(fmu_path, unzipped):
+    fmu = FmuVessel(fmu_path, unzipped, "inf")
+    fmu.initialize(integers={"n_fairleads": 1}, reals={"fairlead1_yb": math.inf})
+    _failed(fmu, "fairlead1_yb = inf", "finite")
+    fmu.close()
+
+
+def test_nan_force_input(fmu_path, unzipped, table):
+    fmu = initialised(fmu_path, unzipped, table, "nan")
+    assert fmu.step(0.0, DT, force_history(0.0)) == "OK"
+    before = fmu.outputs()
+    f = force_history(DT)
+    f[1, 0] = float("nan")
+    assert fmu.step(DT, DT, f) == "DISCARD"
+    assert any("fairlead2_Fx = nan" in m and "finite" in m for m in fmu.errors())
+    np.testing.assert_array_equal(fmu.outputs(), before)  # finite, unchanged
+    assert fmu.step(DT, DT, force_history(DT)) == "DISCARD"  # refuses from now on
+    fmu.close()
+
+
+def test_time_mismatch_is_refused_and_recoverable(fmu_path, unzipped, table):
+    fmu = initialised(fmu_path, unzipped, table, "time")
+    assert fmu.step(0.0, DT, force_history(0.0)) == "OK"
+    before = fmu.outputs()
+    assert fmu.step(5.0, DT, force_history(5.0)) == "DISCARD"
+    assert any("t = 5.0" in m and "must equal the vessel's time" in m for m in fmu.errors())
+    np.testing.assert_array_equal(fmu.outputs(), before)
+    assert fmu.step(DT, DT, force_history(DT)) == "OK"  # a step at the right time goes on
+    fmu.close()
+
+
+# ---------------------------------------------------------------------- other masters
+def test_simulate_fmu_runs_the_default_vessel_without_strings(fmu_path):
+    """A tool without String support: the shipped ESSO OSAKA drifts in a head current."""
+    from fmpy import simulate_fmu
+
+    res = simulate_fmu(str(fmu_path), start_values={"current_speed": 0.5}, step_size=0.1,
+                       stop_time=20.0, output=["x", "u", "X_hull"], output_interval=0.1)
+    v = direct_vessel(None, [], {"current_speed": 0.5})
+    for k in range(200):
+        v.step(0.1 * k, 0.1)
+    assert res["time"][-1] == pytest.approx(20.0)
+    assert res["u"][-1] < 0.0  # head current pushes the vessel astern
+    assert res["x"][-1] == pytest.approx(v.outputs()["x"], rel=1e-12)
+
+
+def test_libcosimpy_gives_the_fmpy_results(fmu_path, unzipped, table):
+    """The same FMU under the Open Simulation Platform's master (libcosimpy)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    md = read_model_description(str(fmu_path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    ex = CosimExecution.from_step_size(step_size=int(round(DT * 1e9)))
+    idx = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(fmu_path),
+                                                         instance_name="vessel"))
+    ex.string_initial_value(idx, vr["table_file"], table)
+    ex.integer_initial_value(idx, vr["n_fairleads"], len(HULL_FAIRLEADS))
+    for name, value in {**ENV, **INITIAL, **fairlead_parameters(HULL_FAIRLEADS)}.items():
+        ex.real_initial_value(idx, vr[name], value)
+    for name, value in OPTIONS.items():
+        ex.boolean_initial_value(idx, vr[name], value)
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    man = CosimManipulator.create_override()
+    ex.add_manipulator(manipulator=man)
+
+    ref = initialised(fmu_path, unzipped, table, "fmpy-ref")
+    ivr = [vr[n] for n in VESSEL_INPUTS]
+    for k in range(400):
+        t = k * DT
+        f = force_history(t)
+        values = np.zeros((12, 3))
+        values[:4] = f
+        man.slave_real_values(idx, ivr, values.ravel().tolist())
+        assert ex.step(step_count=1)
+        y = np.array(obs.last_real_values(slave_index=idx, variable_references=ref.ovr))
+        assert ref.step(t, DT, f) == "OK"
+        np.testing.assert_allclose(y, ref.outputs(), rtol=1e-9, atol=1e-9)
+    ref.close()
