@@ -12,6 +12,7 @@ never NaN. See docs/fmus.md.
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
@@ -64,6 +65,8 @@ OUTPUTS = {
 INT_OUTPUTS = {"iterations": ("", "Newton iterations of the hardest internal step of the last "
                                   "communication step", K.OUT_ITERATIONS)}
 BOOL_OUTPUTS = {"anchor_moving": ("", "True while the anchor drags")}
+STRING_OUTPUTS = {"node_positions": ("", "Node positions, anchor first, earth frame (m): JSON "
+                                         "[[x, y, z], ...] to 0.1 mm")}
 UNITS = {name: spec[0] for group in (PARAMETERS, INPUTS, OUTPUTS, INT_OUTPUTS, BOOL_OUTPUTS)
          for name, spec in group.items() if spec[0]}
 
@@ -123,6 +126,10 @@ class MooringLine(Fmi2Slave):
                                        description=BOOL_OUTPUTS["anchor_moving"][1],
                                        getter=lambda: bool(self._line and
                                                            self._line.anchor_moving)))
+        self.register_variable(String("node_positions", causality=Fmi2Causality.output,
+                                      variability=Fmi2Variability.discrete,
+                                      description=STRING_OUTPUTS["node_positions"][1],
+                                      getter=self._node_positions))
         reals = [v for v in self.vars.values() if isinstance(v, Real)]
         self._real_get = {v.value_reference: v.getter for v in reals}
         self._real_set = {v.value_reference: v.setter for v in reals}
@@ -142,6 +149,11 @@ class MooringLine(Fmi2Slave):
             self._in[k] = value
 
         return setter
+
+    def _node_positions(self) -> str:
+        if self._line is None:
+            return "[]"
+        return json.dumps(np.round(self._line.positions, 4).tolist())
 
     def _output_getter(self, idx: int):
         return lambda: self._out[idx]

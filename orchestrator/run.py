@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import os
 import sys
 import time
 from dataclasses import dataclass
@@ -69,12 +70,14 @@ def build_units(case: Case, mode: str, log: logging.Logger, fmu_cache: Path | No
 
 
 def run_case(case: Case, out_dir: str | Path, mode: str = "fmu", progress: bool = True,
-             fmu_cache: Path | None = None, flush_seconds: float = 60.0,
+             fmu_cache: Path | None = None, flush_seconds: float | None = None,
              stop_after: float | None = None) -> RunResult:
     """Run ``case`` and write its results folder. ``stop_after`` (simulated seconds) stops the
     run early as an interruption would (for tests)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    if flush_seconds is None:
+        flush_seconds = float(os.environ.get("MOORCOSIM_FLUSH_SECONDS", "60"))
     log = _logger(out, case.name)
     sim = case.simulation
     log.info("case %s (%s): %s, %d lines, duration %g s, dt %g s, %s coupling, mode %s",

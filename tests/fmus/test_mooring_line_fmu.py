@@ -13,10 +13,10 @@ from fmpy import extract, read_model_description
 from fmpy.validation import validate_fmu
 from fmu_driver import INPUTS, OUTPUTS, FmuLine
 from linefiles import line_path
-from moorcosim_fmus.build import build_fmu
 
 from moorcosim.mooring import MooringLine, load_line
 from moorcosim.mooring.prescribed import CircularMotion
+from moorcosim_fmus.build import build_fmu
 
 DT = 0.01
 TABLE41 = str(line_path("table41_single"))

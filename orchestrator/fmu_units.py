@@ -1,0 +1,244 @@
+"""The vessel and the lines as FMUs, reached only through FMI (fmpy).
+
+``prepare_fmus`` builds the FMUs when the source has changed (they are keyed by a hash of the
+package and the adapters) and extracts each once to a fixed folder, so that numba's cache and
+the extraction survive from run to run. Each unit sets all its inputs in one ``fmi2SetReal``
+and reads its outputs in one ``fmi2GetReal`` per step, with preallocated ctypes arrays through
+fmpy's low-level functions. FMU log messages go to the run log; a non-OK status raises
+``FmuError`` carrying the FMU's last logged error.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import json
+import logging
+import os
+import shutil
+import tempfile
+from ctypes import byref
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    calloc,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    free,
+)
+from fmpy.logging import addLoggerProxy
+
+from moorcosim.errors import MoorcosimError
+from moorcosim.provenance import file_hash, source_hash
+
+from .setup import LineSetup
+from .units import LINE_CHANNELS
+
+STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
+
+
+class FmuError(MoorcosimError):
+    """An FMU call returned a non-OK status."""
+
+
+@dataclass(frozen=True)
+class LoadedFmu:
+    model: str
+    path: Path  # the .fmu
+    unzipped: Path  # the fixed extraction folder
+    md: object  # fmpy ModelDescription
+
+
+def default_cache() -> Path:
+    env = os.environ.get("MOORCOSIM_FMU_CACHE")
+    if env:
+        return Path(env)
+    from moorcosim_fmus import build
+
+    return build.HERE.parent / "build" / "fmu-cache"
+
+
+def fmu_key() -> str:
+    """Hash of what the FMUs are built from: the package source and the adapters."""
+    from moorcosim_fmus import build
+
+    h = hashlib.sha256(source_hash().encode())
+    for name in sorted(build.ADAPTERS.values()):
+        h.update(file_hash(build.HERE / name).encode())
+    return h.hexdigest()[:16]
+
+
+def prepare_fmus(cache: Path | None = None, log: logging.Logger | None = None
+                 ) -> dict[str, LoadedFmu]:
+    """Build (if needed) and extract (once) every FMU into ``cache/<key>/``."""
+    from moorcosim_fmus import build
+
+    folder = Path(cache or default_cache()) / fmu_key()
+    folder.mkdir(parents=True, exist_ok=True)
+    out = {}
+    for model in build.ADAPTERS:
+        fmu = folder / f"{model}.fmu"
+        if not fmu.is_file():
+            with tempfile.TemporaryDirectory(dir=folder) as tmp:  # atomic: build, then rename
+                built = build.build_fmu(model, Path(tmp))
+                os.replace(built, fmu)
+            if log:
+                log.info("built %s", fmu)
+        unzipped = folder / model
+        if not (unzipped / "modelDescription.xml").is_file():
+            tmp = Path(tempfile.mkdtemp(dir=folder))
+            extract(str(fmu), unzipdir=str(tmp))
+            if unzipped.exists():
+                shutil.rmtree(tmp)
+            else:
+                os.replace(tmp, unzipped)
+            if log:
+                log.info("extracted %s to %s", fmu.name, unzipped)
+        out[model] = LoadedFmu(model, fmu, unzipped, read_model_description(str(fmu)))
+    return out
+
+
+class FmuInstance:
+    """One FMU instance through fmpy's low-level calls, with its log captured."""
+
+    def __init__(self, loaded: LoadedFmu, name: str, log: logging.Logger | None) -> None:
+        self.name = name
+        self.log = log or logging.getLogger("moorcosim.fmu")
+        self.md = loaded.md
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.last_error = ""
+
+        def logger(env, instance, status, category, message):
+            text = message.decode("utf-8", "replace")
+            level = (logging.INFO if status == 0 else logging.WARNING if status == 1
+                     else logging.ERROR)
+            self.log.log(level, "[%s %s] %s", self.name, STATUS[status], text)
+            if status >= 2:
+                self.last_error = text
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))
+        self._keep = (cb, logger)
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=str(loaded.unzipped),
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        try:
+            self.fmu.instantiate(callbacks=cb, loggingOn=True)
+        except Exception as exc:
+            raise FmuError(f"{name}: cannot instantiate {loaded.path.name}: "
+                           f"{self.last_error or exc}") from exc
+        self.component = self.fmu.component
+
+    def call(self, what: str, fn, *args):
+        try:
+            return fn(*args)
+        except Exception as exc:
+            raise FmuError(f"{self.name}: {what} failed ({exc}): "
+                           f"{self.last_error or 'no message logged'}") from exc
+
+    def initialize(self, reals: dict, integers: dict | None = None,
+                   booleans: dict | None = None, strings: dict | None = None,
+                   start_time: float = 0.0) -> None:
+        f = self.fmu
+        self.call("setupExperiment", f.setupExperiment, None, start_time)
+        for name, value in (strings or {}).items():
+            self.call(f"setString {name}", f.setString, [self.vr[name]], [value])
+        for name, value in (integers or {}).items():
+            self.call(f"setInteger {name}", f.setInteger, [self.vr[name]], [int(value)])
+        for name, value in (booleans or {}).items():
+            self.call(f"setBoolean {name}", f.setBoolean, [self.vr[name]], [bool(value)])
+        if reals:
+            self.call("setReal", f.setReal, [self.vr[n] for n in reals],
+                      [float(v) for v in reals.values()])
+        self.call("enterInitializationMode", f.enterInitializationMode)
+        self.call("exitInitializationMode", f.exitInitializationMode)
+        if self.last_error:  # pythonfmu cannot fail exitInitializationMode: it logs instead
+            raise FmuError(f"{self.name}: initialisation failed: {self.last_error}")
+
+    def real_buffer(self, names: list[str]):
+        """(value references, values) ctypes arrays and a numpy view of the values."""
+        vr = (ctypes.c_uint * len(names))(*[self.vr[n] for n in names])
+        values = (ctypes.c_double * len(names))()
+        return vr, values, np.ctypeslib.as_array(values)
+
+    def close(self) -> None:
+        try:
+            self.fmu.terminate()
+        finally:
+            self.fmu.freeInstance()
+
+
+class FmuLine:
+    """A MooringLine.fmu instance (fmus/mooring_line.py) as a line unit."""
+
+    INPUTS = ["fairlead_x", "fairlead_y", "fairlead_z", "fairlead_vx", "fairlead_vy",
+              "fairlead_vz"]
+
+    def __init__(self, loaded: LoadedFmu, setup: LineSetup, fairlead: np.ndarray,
+                 log: logging.Logger | None = None, start_time: float = 0.0) -> None:
+        self.name = setup.name
+        self.inst = inst = FmuInstance(loaded, setup.name, log)
+        inst.initialize(
+            reals={"dt_internal": setup.dt_internal, "ramp_time": setup.ramp_time,
+                   "current_speed": setup.current_speed, "current_dir": setup.current_dir,
+                   **dict(zip(self.INPUTS, [*map(float, fairlead), 0.0, 0.0, 0.0],
+                              strict=True))},
+            booleans={"planar": setup.planar}, strings={"line_file": setup.text()},
+            start_time=start_time)
+        self._in_vr, self._in, self._in_np = inst.real_buffer(self.INPUTS)
+        self._f_vr, self._f, self._f_np = inst.real_buffer(["Fx", "Fy", "Fz"])
+        reals = [c for c in LINE_CHANNELS if c != "iterations"]
+        reals = [{"anchor_x": "anchor_pos_x", "anchor_y": "anchor_pos_y"}.get(c, c)
+                 for c in reals]
+        self._rec_vr, self._rec, self._rec_np = inst.real_buffer(reals)
+        self._it_vr = (ctypes.c_uint * 1)(inst.vr["iterations"])
+        self._it = (ctypes.c_int * 1)()
+        f = inst.fmu
+        self._set, self._do, self._get = f.fmi2SetReal, f.fmi2DoStep, f.fmi2GetReal
+        self._c = inst.component
+        self._read_force()
+
+    def _read_force(self):
+        self.inst.call("getReal", self._get, self._c, self._f_vr, 3, self._f)
+        return self._f_np
+
+    def force(self):
+        return self._f_np
+
+    def step(self, t, dt, pos, vel):
+        self._in_np[:3] = pos
+        self._in_np[3:] = vel
+        try:
+            self._set(self._c, self._in_vr, 6, self._in)
+            self._do(self._c, t, dt, 1)
+            self._get(self._c, self._f_vr, 3, self._f)
+        except Exception as exc:
+            raise FmuError(f"{self.name}: doStep from t = {t:g} s failed ({exc}): "
+                           f"{self.inst.last_error or 'no message logged'}") from exc
+        return self._f_np
+
+    def record(self, out):
+        c = self._c
+        self.inst.call("getReal", self._get, c, self._rec_vr, len(self._rec_np), self._rec)
+        self.inst.call("getInteger", self.inst.fmu.fmi2GetInteger, c, self._it_vr, 1, self._it)
+        out[:-1] = self._rec_np
+        out[-1] = self._it[0]
+
+    def shape(self):
+        text = self.inst.call("getString", self.inst.fmu.getString,
+                              [self.inst.vr["node_positions"]])[0]
+        if isinstance(text, bytes):
+            text = text.decode("utf-8")
+        return np.array(json.loads(text), dtype=float)
+
+    def close(self):
+        self.inst.close()

@@ -1,0 +1,27 @@
+"""Small case files for the orchestrator tests (no waves: no hydrodynamic tables needed)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+CH3_LINE = REPO / "cases" / "lines" / "chapter3.toml"
+
+
+def write_case(folder: Path, name: str = "small", duration: float = 60.0, lines=None,
+               env: str | None = None, extra_sim: str = "", coupling: str = "gauss-seidel"
+               ) -> Path:
+    """A case with no waves, wind and current from the port bow, one to six chain lines."""
+    lines = lines or [((160.0, 0.0), 0.0)]
+    env = env or ('wind_speed = 10.0\nwind_dir_deg = 30.0\ncurrent_speed_kn = 1.0\n'
+                  'current_dir_deg = 30.0\nramp_time = 20.0')
+    text = [f'name = "{name}"', 'description = "orchestrator test case"', "",
+            "[vessel]", 'file = "esso_osaka"', "", "[environment]", env, "",
+            "[simulation]", f"duration = {duration}", "dt = 0.01", 'coupling = "' + coupling
+            + '"', "output_interval = 0.5", "shape_interval = 10.0", extra_sim]
+    for i, ((x, y), b) in enumerate(lines):
+        text += ["", "[[lines]]", f'name = "line{i + 1}"', f'file = "{CH3_LINE}"',
+                 f"fairlead = [{x}, {y}, -22.05]", f"bearing_deg = {b}"]
+    path = folder / f"{name}.toml"
+    path.write_text("\n".join(text) + "\n")
+    return path
