@@ -54,7 +54,7 @@ _ENV = {
     "ramp_time": ("s", "Wave amplitude, wind and current speeds ramp in over this time "
                        "(half-cosine from the start of the run at t = 0)", 0.0),
 }
-# initial-state parameter -> (unit, description, state index in STATE_NAMES)
+# initial-state parameter -> (unit, description, VesselState field)
 _INITIAL = {
     "initial_x": ("m", "Initial x of G, earth frame", "x"),
     "initial_y": ("m", "Initial y of G, earth frame", "y"),

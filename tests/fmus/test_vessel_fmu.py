@@ -12,7 +12,6 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.validation import validate_fmu
 from fmu_driver import VESSEL_INPUTS, FmuVessel
-from moorcosim_fmus.build import build_fmu
 
 from moorcosim.vessel import (
     LOAD_NAMES,
@@ -22,6 +21,7 @@ from moorcosim.vessel import (
     default_vessel_path,
     load_vessel,
 )
+from moorcosim_fmus.build import build_fmu
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "vessel"))
 from vessel_tables import write_table  # noqa: E402
@@ -378,3 +378,15 @@ def test_libcosimpy_gives_the_fmpy_results(fmu_path, unzipped, table):
         assert ref.step(t, DT, f) == "OK"
         np.testing.assert_allclose(y, ref.outputs(), rtol=1e-9, atol=1e-9)
     ref.close()
+
+
+def test_the_vessel_buffer_views_are_live_and_read_only(table):
+    """The adapter's fast output path reads Vessel.state_vector and Vessel.load_record."""
+    v = direct_vessel(table, HULL_FAIRLEADS, ENV, INITIAL, OPTIONS)
+    sv, lr = v.state_vector, v.load_record
+    v.step(0.0, DT, force_history(0.0))
+    np.testing.assert_array_equal(sv, v.get_state()[1:])
+    np.testing.assert_array_equal(lr[9:12], v.loads["mooring"])
+    for view in (sv, lr):
+        with pytest.raises(ValueError):
+            view[0] = 1.0
