@@ -171,7 +171,8 @@ class MooringLine(Fmi2Slave):
 
     def set_real(self, vrs, values):
         if vrs == self._input_vrs:
-            if math.isfinite(math.fsum(values)):
+            # a non-finite sum (nan, inf, overflow) falls through to the per-value check
+            if math.isfinite(sum(values)):
                 self._in[:] = values
                 return
         put = self._real_set

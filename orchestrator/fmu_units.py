@@ -37,8 +37,8 @@ from fmpy.logging import addLoggerProxy
 from moorcosim.errors import MoorcosimError
 from moorcosim.provenance import file_hash, source_hash
 
-from .setup import LineSetup
-from .units import LINE_CHANNELS
+from .setup import LineSetup, VesselSetup
+from .units import LINE_CHANNELS, LOADS, MOTIONS
 
 STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
 
@@ -239,6 +239,74 @@ class FmuLine:
         if isinstance(text, bytes):
             text = text.decode("utf-8")
         return np.array(json.loads(text), dtype=float)
+
+    def close(self):
+        self.inst.close()
+
+
+class FmuVessel:
+    """A Vessel.fmu instance (fmus/vessel.py) as the vessel unit.
+
+    Per step it sets the forces of the used fairleads in one call and reads back only their
+    positions and velocities; motions and loads are read when a sample is recorded.
+    """
+
+    def __init__(self, loaded: LoadedFmu, setup: VesselSetup,
+                 log: logging.Logger | None = None, start_time: float = 0.0) -> None:
+        self.inst = inst = FmuInstance(loaded, "vessel", log)
+        hull = setup.fairleads_hull
+        self.n_fairleads = n = len(hull)
+        env = setup.environment
+        st = setup.initial_state
+        reals = {"wave_height": env.wave_height, "wave_lambda_over_L": env.wave_lambda_over_L,
+                 "wave_period": env.wave_period, "wave_dir": env.wave_dir,
+                 "wave_phase": env.wave_phase, "wind_speed": env.wind_speed,
+                 "wind_dir": env.wind_dir, "current_speed": env.current_speed,
+                 "current_dir": env.current_dir, "ramp_time": env.ramp_time,
+                 "initial_x": st.x, "initial_y": st.y, "initial_yaw": st.psi,
+                 "initial_u": st.u, "initial_v": st.v, "initial_r": st.r}
+        for k in range(n):
+            for j, ax in enumerate(("xb", "yb", "zb")):
+                reals[f"fairlead{k + 1}_{ax}"] = hull[k, j]
+        inst.initialize(reals=reals, integers={"n_fairleads": n},
+                        booleans={"ramp_directions": env.ramp_directions,
+                                  "mooring_3d": setup.mooring_3d},
+                        strings={"vessel_file": setup.file, "table_file": setup.table_file},
+                        start_time=start_time)
+        self._in_vr, self._in, in_np = inst.real_buffer(
+            [f"fairlead{k + 1}_F{c}" for k in range(n) for c in "xyz"])
+        self._in_np = in_np.reshape(n, 3)
+        self._out_vr, self._out, out_np = inst.real_buffer(
+            [f"fairlead{k + 1}_{q}" for k in range(n)
+             for q in ("x", "y", "z", "vx", "vy", "vz")])
+        out = out_np.reshape(n, 6)
+        self._pos, self._vel = out[:, :3], out[:, 3:]
+        self._rec_vr, self._rec, self._rec_np = inst.real_buffer(list(MOTIONS) + list(LOADS))
+        f = inst.fmu
+        self._set, self._do, self._get = f.fmi2SetReal, f.fmi2DoStep, f.fmi2GetReal
+        self._c = inst.component
+        self._n_in, self._n_out = 3 * n, 6 * n
+        inst.call("getReal", self._get, self._c, self._out_vr, self._n_out, self._out)
+
+    def initial(self):
+        return self._pos.copy(), self._vel.copy()
+
+    def step(self, t, dt, forces):
+        self._in_np[:] = forces
+        try:
+            self._set(self._c, self._in_vr, self._n_in, self._in)
+            self._do(self._c, t, dt, 1)
+            self._get(self._c, self._out_vr, self._n_out, self._out)
+        except Exception as exc:
+            raise FmuError(f"vessel: doStep from t = {t:g} s failed ({exc}): "
+                           f"{self.inst.last_error or 'no message logged'}") from exc
+        return self._pos, self._vel
+
+    def record(self, motions, loads):
+        self.inst.call("getReal", self._get, self._c, self._rec_vr, len(self._rec_np),
+                       self._rec)
+        motions[:] = self._rec_np[:len(MOTIONS)]
+        loads[:] = self._rec_np[len(MOTIONS):]
 
     def close(self):
         self.inst.close()
