@@ -89,7 +89,7 @@ class MooringLine(Fmi2Slave):
         self.planar = False
         fx, fy, fz = DEFAULT_LINE.fairlead
         self._line: Line | None = None
-        self._out = [0.0] * K.N_OUT  # before initialisation
+        self._out = np.zeros(K.N_OUT)  # before initialisation
         self._failure = ""
         self._start_time = 0.0
         self._in = np.array([fx, fy, fz, 0.0, 0.0, 0.0])  # the six inputs
@@ -160,14 +160,24 @@ class MooringLine(Fmi2Slave):
 
     def get_real(self, vrs):
         key = tuple(vrs)
-        idx = self._output_vrs.get(key)
-        if idx is not None:
-            return np.take(self._out, idx).tolist()
+        fetch = self._output_vrs.get(key)
+        if fetch is not None:
+            return fetch()
         get = self._real_get
         values = [float(get[vr]()) for vr in vrs]
         if all(vr in self._output_getters for vr in vrs):
-            self._output_vrs[key] = np.array([self._output_getters[vr] for vr in vrs])
+            self._output_vrs[key] = self._fetcher([self._output_getters[vr] for vr in vrs])
         return values
+
+    def _fetcher(self, idx: list[int]):
+        """Outputs at these indices of the line's output array: a slice when consecutive
+        (e.g. Fx, Fy, Fz), else a gather. Reads ``self._out`` when called (it is replaced
+        when the line is built)."""
+        if idx == list(range(idx[0], idx[0] + len(idx))):
+            a, b = idx[0], idx[0] + len(idx)
+            return lambda: self._out[a:b].tolist()
+        where = np.array(idx)
+        return lambda: self._out.take(where).tolist()
 
     def set_real(self, vrs, values):
         if vrs == self._input_vrs:

@@ -302,8 +302,13 @@ class Vessel(Fmi2Slave):
         return lambda: out.take(where).tolist()
 
     def set_real(self, vrs, values):
-        if vrs == self._input_vrs:  # the 36 force inputs in one call
-            if math.isfinite(sum(values[:self._n3])):
+        n3 = self._n3
+        if len(vrs) == n3 and vrs == self._input_vrs[:n3]:  # the used fairleads' forces
+            if math.isfinite(sum(values)):
+                self._Fflat[:n3] = values
+                return
+        elif vrs == self._input_vrs:  # all 36 force inputs in one call
+            if math.isfinite(sum(values[:n3])):
                 self._Fflat[:] = values
                 return
         put = self._real_set

@@ -8,7 +8,10 @@ where the vessel has put it; the lines' new forces drive the vessel's next step.
 Jacobi: vessel and lines advance together from the values at t (lines: x(t) and the vessel's
 fairlead velocity v(t)); a line then ends at x(t) + v(t) dt, within O(a dt^2) of the vessel.
 
-The loop is the same for the FMU co-simulation and the in-process runner (``units.py``).
+The loop is the same for the FMU co-simulation and the in-process runner (``units.py``). The
+exchanged values live in two arrays of the loop: ``line_inputs`` (n, 6: fairlead position and
+velocity per line) and ``forces`` (n, 3: force on the vessel per line). Each unit is bound to
+its rows once (an FMU unit's ctypes buffers alias them), so a step copies nothing per line.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from .units import LineUnit, VesselUnit
 
 
 class CouplingLoop:
-    """Steps a vessel and its lines; ``observe(k, t)`` is called after every step."""
+    """Steps a vessel and its lines, one communication step at a time."""
 
     def __init__(self, vessel: VesselUnit, lines: list[LineUnit], dt: float,
                  coupling: str = "gauss-seidel") -> None:
@@ -31,10 +34,11 @@ class CouplingLoop:
         self.jacobi = coupling == "jacobi"
         n = len(lines)
         self.forces = np.zeros((n, 3))
+        self.line_inputs = np.zeros((n, 6))
         for i, ln in enumerate(lines):
-            self.forces[i] = ln.force()
+            ln.bind(self.line_inputs[i], self.forces[i])
+        vessel.bind(self.forces, need_velocities=self.jacobi)
         self.pos, self.vel = vessel.initial()
-        self._vel_gs = np.zeros((n, 3))
         self.step_index = 0
 
     @property
@@ -45,16 +49,18 @@ class CouplingLoop:
         """One communication step t -> t + dt."""
         t = self.step_index * self.dt
         dt = self.dt
-        pos0, forces = self.pos, self.forces
-        pos1, vel1 = self.vessel.step(t, dt, forces)
+        pos0 = self.pos
+        pos1, vel1 = self.vessel.step(t, dt)
+        inputs = self.line_inputs
+        inputs[:, :3] = pos0
         if self.jacobi:
-            vin = self.vel
+            inputs[:, 3:] = self.vel
+            self.vel[:] = vel1
         else:
-            vin = self._vel_gs
+            vin = inputs[:, 3:]
             np.subtract(pos1, pos0, out=vin)
             vin /= dt
-        for i, ln in enumerate(self.lines):
-            forces[i] = ln.step(t, dt, pos0[i], vin[i])
+        for ln in self.lines:
+            ln.advance(t, dt)
         pos0[:] = pos1
-        self.vel[:] = vel1
         self.step_index += 1

@@ -164,6 +164,11 @@ class FmuInstance:
         if self.last_error:  # pythonfmu cannot fail exitInitializationMode: it logs instead
             raise FmuError(f"{self.name}: initialisation failed: {self.last_error}")
 
+    def raw(self, *names: str):
+        """The FMU's C functions themselves (fmpy has set their ctypes signatures): they
+        return the fmi2Status as an int, without fmpy's per-call Python wrapper."""
+        return tuple(getattr(self.fmu.dll, n) for n in names)
+
     def real_buffer(self, names: list[str]):
         """(value references, values) ctypes arrays and a numpy view of the values."""
         vr = (ctypes.c_uint * len(names))(*[self.vr[n] for n in names])
@@ -194,7 +199,7 @@ class FmuLine:
                               strict=True))},
             booleans={"planar": setup.planar}, strings={"line_file": setup.text()},
             start_time=start_time)
-        self._in_vr, self._in, self._in_np = inst.real_buffer(self.INPUTS)
+        self._in_vr, self._in, _ = inst.real_buffer(self.INPUTS)  # _in: rebound by bind
         self._f_vr, self._f, self._f_np = inst.real_buffer(["Fx", "Fy", "Fz"])
         reals = [c for c in LINE_CHANNELS if c != "iterations"]
         reals = [{"anchor_x": "anchor_pos_x", "anchor_y": "anchor_pos_y"}.get(c, c)
@@ -202,29 +207,34 @@ class FmuLine:
         self._rec_vr, self._rec, self._rec_np = inst.real_buffer(reals)
         self._it_vr = (ctypes.c_uint * 1)(inst.vr["iterations"])
         self._it = (ctypes.c_int * 1)()
-        f = inst.fmu
-        self._set, self._do, self._get = f.fmi2SetReal, f.fmi2DoStep, f.fmi2GetReal
+        self._set, self._do, self._get = inst.raw("fmi2SetReal", "fmi2DoStep", "fmi2GetReal")
         self._c = inst.component
         self._read_force()
 
     def _read_force(self):
-        self.inst.call("getReal", self._get, self._c, self._f_vr, 3, self._f)
+        if self._get(self._c, self._f_vr, 3, self._f):
+            raise FmuError(f"{self.name}: getReal failed: {self.inst.last_error}")
         return self._f_np
 
     def force(self):
         return self._f_np
 
-    def step(self, t, dt, pos, vel):
-        self._in_np[:3] = pos
-        self._in_np[3:] = vel
-        try:
-            self._set(self._c, self._in_vr, 6, self._in)
-            self._do(self._c, t, dt, 1)
-            self._get(self._c, self._f_vr, 3, self._f)
-        except Exception as exc:
-            raise FmuError(f"{self.name}: doStep from t = {t:g} s failed ({exc}): "
-                           f"{self.inst.last_error or 'no message logged'}") from exc
-        return self._f_np
+    def bind(self, inputs, force):
+        """Alias the ctypes buffers to the loop's rows: nothing is copied per step."""
+        if not (inputs.flags.c_contiguous and force.flags.c_contiguous):
+            raise ValueError("bind needs contiguous rows")
+        force[:] = self._f_np
+        self._keep_rows = (inputs, force)
+        self._in = (ctypes.c_double * 6).from_address(inputs.ctypes.data)
+        self._f = (ctypes.c_double * 3).from_address(force.ctypes.data)
+        self._f_np = force
+
+    def advance(self, t, dt):
+        c = self._c
+        if (self._set(c, self._in_vr, 6, self._in) or self._do(c, t, dt, 1)
+                or self._get(c, self._f_vr, 3, self._f)):
+            raise FmuError(f"{self.name}: the step from t = {t:g} s failed: "
+                           f"{self.inst.last_error or 'no message logged'}")
 
     def record(self, out):
         c = self._c
@@ -273,33 +283,38 @@ class FmuVessel:
                                   "mooring_3d": setup.mooring_3d},
                         strings={"vessel_file": setup.file, "table_file": setup.table_file},
                         start_time=start_time)
-        self._in_vr, self._in, in_np = inst.real_buffer(
+        self._in_vr, self._in, _ = inst.real_buffer(  # _in: rebound by bind
             [f"fairlead{k + 1}_F{c}" for k in range(n) for c in "xyz"])
-        self._in_np = in_np.reshape(n, 3)
+        # positions first, then velocities: Gauss-Seidel reads only the positions per step
         self._out_vr, self._out, out_np = inst.real_buffer(
-            [f"fairlead{k + 1}_{q}" for k in range(n)
-             for q in ("x", "y", "z", "vx", "vy", "vz")])
-        out = out_np.reshape(n, 6)
-        self._pos, self._vel = out[:, :3], out[:, 3:]
+            [f"fairlead{k + 1}_{q}" for q in ("x", "y", "z") for k in range(n)]
+            + [f"fairlead{k + 1}_{q}" for q in ("vx", "vy", "vz") for k in range(n)])
+        self._pos, self._vel = out_np[:3 * n].reshape(3, n).T, out_np[3 * n:].reshape(3, n).T
         self._rec_vr, self._rec, self._rec_np = inst.real_buffer(list(MOTIONS) + list(LOADS))
-        f = inst.fmu
-        self._set, self._do, self._get = f.fmi2SetReal, f.fmi2DoStep, f.fmi2GetReal
+        self._set, self._do, self._get = inst.raw("fmi2SetReal", "fmi2DoStep", "fmi2GetReal")
         self._c = inst.component
         self._n_in, self._n_out = 3 * n, 6 * n
-        inst.call("getReal", self._get, self._c, self._out_vr, self._n_out, self._out)
+        self._n_read = self._n_out
+        if self._get(self._c, self._out_vr, self._n_out, self._out):
+            raise FmuError(f"vessel: getReal failed: {inst.last_error}")
+
+    def bind(self, forces, need_velocities):
+        """Alias the force input buffer to the loop's array; read velocities only if asked."""
+        if not forces.flags.c_contiguous or forces.shape != (self.n_fairleads, 3):
+            raise ValueError("bind needs the contiguous (n, 3) force array")
+        self._keep_forces = forces
+        self._in = (ctypes.c_double * self._n_in).from_address(forces.ctypes.data)
+        self._n_read = self._n_out if need_velocities else self._n_in
 
     def initial(self):
-        return self._pos.copy(), self._vel.copy()
+        return np.ascontiguousarray(self._pos), np.ascontiguousarray(self._vel)
 
-    def step(self, t, dt, forces):
-        self._in_np[:] = forces
-        try:
-            self._set(self._c, self._in_vr, self._n_in, self._in)
-            self._do(self._c, t, dt, 1)
-            self._get(self._c, self._out_vr, self._n_out, self._out)
-        except Exception as exc:
-            raise FmuError(f"vessel: doStep from t = {t:g} s failed ({exc}): "
-                           f"{self.inst.last_error or 'no message logged'}") from exc
+    def step(self, t, dt):
+        c = self._c
+        if (self._set(c, self._in_vr, self._n_in, self._in) or self._do(c, t, dt, 1)
+                or self._get(c, self._out_vr, self._n_read, self._out)):
+            raise FmuError(f"vessel: the step from t = {t:g} s failed: "
+                           f"{self.inst.last_error or 'no message logged'}")
         return self._pos, self._vel
 
     def record(self, motions, loads):

@@ -11,12 +11,14 @@ on the vessel is read every step anyway), not only at the samples.
 from __future__ import annotations
 
 import json
+import math
 import os
 import time
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
+from numba import njit
 
 import moorcosim
 from moorcosim.cases import Case
@@ -33,6 +35,15 @@ from .units import (
 )
 
 TIMESERIES = "timeseries.nc"
+
+
+@njit(cache=True)
+def _track_max(forces, max_tension, max_time, t):
+    for i in range(forces.shape[0]):
+        tens = math.sqrt(forces[i, 0] ** 2 + forces[i, 1] ** 2 + forces[i, 2] ** 2)
+        if tens > max_tension[i]:
+            max_tension[i] = tens
+            max_time[i] = t
 SUMMARY = "summary.json"
 
 
@@ -77,11 +88,7 @@ class Recorder:
 
     def track_tension(self, t: float, forces: np.ndarray) -> None:
         """Update the running maximum of |force| per line (every step)."""
-        tens = np.sqrt(np.einsum("ij,ij->i", forces, forces))
-        higher = tens > self.max_tension
-        if higher.any():
-            self.max_tension[higher] = tens[higher]
-            self.max_tension_time[higher] = t
+        _track_max(forces, self.max_tension, self.max_tension_time, t)
 
     # ----------------------------------------------------------------------- output
     def dataset(self, status: str, message: str) -> xr.Dataset:

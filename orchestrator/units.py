@@ -32,11 +32,15 @@ LINE_UNITS = ("N", "N", "N", "N", "N", "m", "m", "m", "1")
 class VesselUnit(Protocol):
     n_fairleads: int
 
+    def bind(self, forces: np.ndarray, need_velocities: bool) -> None:
+        """Use ``forces`` (n, 3, the loop's array) as the fairlead forces of every step;
+        ``need_velocities``: the loop reads the fairlead velocities after each step."""
+
     def initial(self) -> tuple[np.ndarray, np.ndarray]:
         """Fairlead positions and velocities (n, 3) at the initial state (copies)."""
 
-    def step(self, t: float, dt: float, forces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Advance t -> t + dt under the fairlead forces; positions, velocities at t + dt."""
+    def step(self, t: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """Advance t -> t + dt under the bound forces; positions, velocities at t + dt."""
 
     def record(self, motions: np.ndarray, loads: np.ndarray) -> None:
         """Fill MOTIONS and LOADS (body frame X, Y, N of hull, wind, drift, mooring)."""
@@ -50,8 +54,12 @@ class LineUnit(Protocol):
     def force(self) -> np.ndarray:
         """Force on the vessel (3,) at the current time."""
 
-    def step(self, t: float, dt: float, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
-        """Advance t -> t + dt, fairlead along pos + vel (tau - t); returns the force."""
+    def bind(self, inputs: np.ndarray, force: np.ndarray) -> None:
+        """Take the fairlead position and velocity from ``inputs`` (6,) and put the force on
+        the vessel into ``force`` (3,) at every ``advance`` (rows of the loop's arrays)."""
+
+    def advance(self, t: float, dt: float) -> None:
+        """Advance t -> t + dt, fairlead along pos + vel (tau - t) from the bound inputs."""
 
     def record(self, out: np.ndarray) -> None:
         """Fill LINE_CHANNELS."""
@@ -70,13 +78,17 @@ class DirectVessel:
                             fairleads=setup.fairleads_body, initial_state=setup.initial_state,
                             mooring_3d=setup.mooring_3d)
         self.n_fairleads = self.model.n_fairleads
+        self._forces = np.zeros((self.n_fairleads, 3))
+
+    def bind(self, forces, need_velocities):
+        self._forces = forces
 
     def initial(self):
-        pos, vel = self.model.evaluate()
+        pos, vel = self.model.evaluate(self._forces)
         return pos.copy(), vel.copy()
 
-    def step(self, t, dt, forces):
-        return self.model.step(t, dt, forces)
+    def step(self, t, dt):
+        return self.model.step(t, dt, self._forces)
 
     def record(self, motions, loads):
         s = self.model.outputs()
@@ -101,8 +113,12 @@ class DirectLine:
     def force(self):
         return self.model.force
 
-    def step(self, t, dt, pos, vel):
-        return self.model.step(t, dt, pos, vel)
+    def bind(self, inputs, force):
+        self._pos, self._vel, self._out = inputs[:3], inputs[3:], force
+        force[:] = self.model.force
+
+    def advance(self, t, dt):
+        self._out[:] = self.model.step(t, dt, self._pos, self._vel)
 
     def record(self, out):
         m = self.model

@@ -65,6 +65,8 @@ from .mesh import (
     NP_CDISO,
     NP_CDN,
     NP_CDT,
+    NP_INV_MN,
+    NP_INV_MT,
     NP_MASS,
     NP_WEIGHT,
 )
@@ -137,16 +139,14 @@ W3_P = 4
 W3_TE = 5  # element unit vectors (first ne rows)
 W3_RN = 6  # current estimate of the new positions
 W3_F = 7  # external force per node (drag, weight, friction)
-N_W3 = 8
-W1_LO = 0
-W1_DI = 1
-W1_UP = 2
-W1_RHS = 3
-W1_CP = 4
-W1_DP = 5
-W1_T = 6  # tension iterate
-W1_CUR = 7  # current speed at each node
-N_W1 = 8
+W3_D = 8  # element vectors r_{e+1} - r_e of the last Newton pass
+N_W3 = 9
+W1_RHS = 0
+W1_CP = 1
+W1_DP = 2
+W1_T = 3  # tension iterate
+W1_CUR = 4  # current speed at each node
+N_W1 = 5
 
 # numpy error model: no zero-division checks in the hot loops; fastmath without the
 # no-NaN/no-Inf assumptions, so that the NaN checks below still work.
@@ -359,9 +359,10 @@ def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, ist
         mt = mass + node[i, NP_AT]
         last = i == nn - 1
         if not contact and not planar:
-            # closed form B v = v/mn + (1/mt - 1/mn) tau (tau . v)
-            c1 = c / mn
-            c2 = c / mt - c1
+            # closed form B v = v/mn + (1/mt - 1/mn) tau (tau . v); the inverse masses of a
+            # free line node are constants of the mesh (the anchor node is always in contact)
+            c1 = c * node[i, NP_INV_MN]
+            c2 = c * node[i, NP_INV_MT] - c1
             s = c2 * (tx * fx + ty * fy + tz * fz)
             G[i, 0] = HIST[i, 0] + c1 * fx + s * tx
             G[i, 1] = HIST[i, 1] + c1 * fy + s * ty
@@ -452,69 +453,72 @@ def _positions(A, Bc, G, T, P):
 
 
 @njit(**JIT)
-def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1):
+def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1, D):
     """Newton iteration on the tensions with frozen coefficients (eq. 3.39-3.41).
 
-    Returns (iterations, final relative residual, element of the largest residual).
+    Each pass computes the positions and the constraint residuals; only when another iteration
+    is needed are the tridiagonal Jacobian rows formed, fused with the forward sweep of the
+    Thomas algorithm. Returns (iterations, final relative residual, worst element).
     """
     ne = elem.shape[0]
-    lo = W1[W1_LO]
-    di = W1[W1_DI]
-    up = W1[W1_UP]
     rhs = W1[W1_RHS]
     cp = W1[W1_CP]
     dp = W1[W1_DP]
     it = 0
-    res = 0.0
-    worst = 0
     while True:
         _positions(A, Bc, G, T, P)
         res = 0.0
+        worst = 0
         for e in range(ne):
             if slack[e] == 1:
-                lo[e] = 0.0
-                up[e] = 0.0
-                di[e] = 1.0
                 rhs[e] = -T[e]
                 r = abs(T[e]) / elem[e, EP_EA]
             else:
                 dx = P[e + 1, 0] - P[e, 0]
                 dy = P[e + 1, 1] - P[e, 1]
                 dz = P[e + 1, 2] - P[e, 2]
+                D[e, 0] = dx
+                D[e, 1] = dy
+                D[e, 2] = dz
                 l0 = elem[e, EP_L0]
-                ea = elem[e, EP_EA]
-                stretch = 1.0 + T[e] / ea
+                stretch = 1.0 + T[e] / elem[e, EP_EA]
                 psi = dx * dx + dy * dy + dz * dz - l0 * l0 * stretch * stretch
                 rhs[e] = -psi
                 r = abs(psi) / (2.0 * l0 * l0)
-                if e > 0:
-                    lo[e] = 2.0 * (dx * Bc[e, 0] + dy * Bc[e, 1] + dz * Bc[e, 2])
-                else:
-                    lo[e] = 0.0
-                di[e] = (-2.0 * (dx * (Bc[e + 1, 0] + A[e, 0]) + dy * (Bc[e + 1, 1] + A[e, 1])
-                                 + dz * (Bc[e + 1, 2] + A[e, 2]))
-                         - 2.0 * l0 * l0 * stretch / ea)
-                if e < ne - 1:
-                    up[e] = 2.0 * (dx * A[e + 1, 0] + dy * A[e + 1, 1] + dz * A[e + 1, 2])
-                else:
-                    up[e] = 0.0
             if r > res or r != r:
                 res = r
                 worst = e
         if res < tol or it >= max_iter or res != res:
             return it, res, worst
-        # Thomas algorithm
-        cp[0] = up[0] / di[0]
-        dp[0] = rhs[0] / di[0]
-        for e in range(1, ne):
-            m = di[e] - lo[e] * cp[e - 1]
-            cp[e] = up[e] / m
-            dp[e] = (rhs[e] - lo[e] * dp[e - 1]) / m
+        # Jacobian rows (eq. 3.40) and the forward sweep of the Thomas algorithm together
+        cprev = 0.0
+        dprev = 0.0
+        for e in range(ne):
+            if slack[e] == 1:
+                lo = 0.0
+                di = 1.0
+                up = 0.0
+            else:
+                dx = D[e, 0]
+                dy = D[e, 1]
+                dz = D[e, 2]
+                l0 = elem[e, EP_L0]
+                ea = elem[e, EP_EA]
+                lo = 2.0 * (dx * Bc[e, 0] + dy * Bc[e, 1] + dz * Bc[e, 2]) if e > 0 else 0.0
+                di = (-2.0 * (dx * (Bc[e + 1, 0] + A[e, 0]) + dy * (Bc[e + 1, 1] + A[e, 1])
+                              + dz * (Bc[e + 1, 2] + A[e, 2]))
+                      - 2.0 * l0 * l0 * (1.0 + T[e] / ea) / ea)
+                up = (2.0 * (dx * A[e + 1, 0] + dy * A[e + 1, 1] + dz * A[e + 1, 2])
+                      if e < ne - 1 else 0.0)
+            m = di - lo * cprev
+            cprev = up / m
+            dprev = (rhs[e] - lo * dprev) / m
+            cp[e] = cprev
+            dp[e] = dprev
         dT = dp[ne - 1]
         T[ne - 1] += dT
         for e in range(ne - 2, -1, -1):
             dT = dp[e] - cp[e] * dT
-            dp[e] = dT
             T[e] += dT
         it += 1
 
@@ -571,7 +575,7 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, fstate, W3, W1, 
                           A, Bc, G, HIST, TE, F, Bm)
             n_eval += 1
             it, res, worst = _newton(A, Bc, G, Tt, P, elem, slack, tol, max_iter - total_it,
-                                     W1)
+                                     W1, W3[W3_D])
             total_it += it
             if res != res:
                 return STATUS_NOT_FINITE, total_it, res, worst

@@ -59,8 +59,9 @@ def place_anchor(line: LineDefinition) -> tuple[LineDefinition, CatenarySolution
 
 
 def _vec3(value, buffer: np.ndarray) -> np.ndarray:
-    """``value`` as a float64 (3,) array: itself when it already is one, else copied."""
-    if type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (3,):
+    """``value`` as a contiguous float64 (3,) array: itself when it is one, else copied."""
+    if (type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (3,)
+            and value.flags.c_contiguous):
         return value
     buffer[:] = value
     return buffer
@@ -165,6 +166,9 @@ class MooringLine:
         self._pos = np.zeros(3)
         self._vel = np.zeros(3)
         self._zero = np.zeros(3)
+        self._last_dt = -1.0
+        self._last_n = 0
+        self._node, self._elem = self.mesh.node, self.mesh.elem
         self._out = np.zeros(K.N_OUT)
         K.outputs(self._vel, self._X, self._T, self.mesh.node, self.mesh.elem, self._params,
                   self._istate, self._fstate, self._out)
@@ -183,19 +187,17 @@ class MooringLine:
         lengths from the anchor) and ConvergenceError when the Newton iteration fails; the
         line then holds the last internal step that converged (see ``time``).
         """
-        h = self.dt_internal
-        if not math.isfinite(dt) or dt <= 0.0:
-            raise InputError("dt", dt, f"must be a positive whole multiple of dt_internal = {h}")
-        n = int(round(dt / h))
-        if n < 1 or abs(n * h - dt) > 1e-9 * dt:
-            raise InputError("dt", dt, f"must be a positive whole multiple of dt_internal = {h}")
-        now = self._fstate[K.FS_TIME]
+        if dt != self._last_dt:
+            self._last_n = self._substeps(dt)
+            self._last_dt = dt
+        now = self._fstate[0]  # kernels.FS_TIME
         if abs(t - now) > 1e-9 * max(1.0, abs(now)) + 1e-12:
             raise InputError("t", t, f"must equal the line's time {float(now)!r} (use set_state "
                                      "to roll back)")
+        n, h = self._last_n, self.dt_internal
         pos = _vec3(fairlead_position, self._pos)
         vel = self._zero if fairlead_velocity is None else _vec3(fairlead_velocity, self._vel)
-        status = K.advance(n, h, pos, vel, self._X, self._T, self.mesh.node, self.mesh.elem,
+        status = K.advance(n, h, pos, vel, self._X, self._T, self._node, self._elem,
                            self._params, self._istate, self._fstate, self._W3, self._W1,
                            self._Bm, self._pf, self._out)
         if status != K.STATUS_OK:
@@ -206,6 +208,13 @@ class MooringLine:
                                  f"{self._params[K.PA_MAX_REACH]:.0f} m of the anchor")
             self._raise_failure(status)
         return self._force_view
+
+    def _substeps(self, dt: float) -> int:
+        h = self.dt_internal
+        n = int(round(dt / h)) if math.isfinite(dt) and dt > 0.0 else 0
+        if n < 1 or abs(n * h - dt) > 1e-9 * dt:
+            raise InputError("dt", dt, f"must be a positive whole multiple of dt_internal = {h}")
+        return n
 
     def _raise_failure(self, status: int) -> None:
         extra = self._nn + self._ne

@@ -27,7 +27,9 @@ NP_CDN = 4  # 0.5 * rho * sum(0.5 * Cdn * D * l0): normal drag factor, N/(m/s)^2
 NP_CDT = 5  # same with Cdt, tangential
 NP_CDISO = 6  # 0.5 * rho * CdA of a clump/buoy, isotropic
 NP_WEIGHT = 7  # weight in water (line share + clump/buoy), N (negative: net buoyancy)
-N_NODE_PROPS = 8
+NP_INV_MN = 8  # 1 / (mass + A_iso + A_n): inverse normal mass, 1/kg (derived, for speed)
+NP_INV_MT = 9  # 1 / (mass + A_iso + A_t): inverse tangential mass
+N_NODE_PROPS = 10
 
 # Columns of MeshArrays.elem.
 EP_L0 = 0  # unstretched element length, m
@@ -95,6 +97,9 @@ def build_mesh(line: LineDefinition) -> LineMesh:
         node[nd, NP_CDISO] += 0.5 * rho * jt.CdA
         wj = jt.weight_in_water(rho)
         node[nd, NP_WEIGHT] += wj
+    m = node[:, NP_MASS] + node[:, NP_AISO]
+    node[:, NP_INV_MN] = 1.0 / (m + node[:, NP_AN])
+    node[:, NP_INV_MT] = 1.0 / (m + node[:, NP_AT])
     return LineMesh(node=node, elem=elem, segment_of_element=seg_of, joint_nodes=joint_nodes,
                     arc_length=arc)
 
