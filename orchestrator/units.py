@@ -84,7 +84,9 @@ class DirectVessel:
         self._forces = forces
 
     def initial(self):
-        pos, vel = self.model.evaluate(self._forces)
+        # as the FMU after initialisation: evaluated before any line force has been set (the
+        # recorded loads of t = 0 carry no mooring force; every later sample does)
+        pos, vel = self.model.evaluate()
         return pos.copy(), vel.copy()
 
     def step(self, t, dt):
