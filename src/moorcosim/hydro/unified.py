@@ -1,0 +1,153 @@
+"""Three-dimensional interaction for the symmetric modes: zero-speed unified theory.
+
+Strip theory (the NSM) treats every section as if it were part of an infinitely long cylinder;
+near the ends and in waves as long as the ship this overestimates the heave-pitch coupling and
+misses part of the exciting force (docs/hydro.md, "End effects"). The unified slender-body
+theory (Newman 1978; Newman & Sclavounos 1980) corrects the sectional solution with a
+homogeneous solution whose amplitude follows from matching with the 3-D far field:
+
+    inner:  phi = phi_p + C(x) (phi_3 - conj(phi_3))       (zero normal velocity on the body)
+    outer:  a line of 3-D free-surface sources q(x) on the centreline at z = 0
+
+The outer solution near the axis is q(x) G2 + (A q)(x) e^{Kz} cos(Ky), where A multiplies the
+x-Fourier transform of q by the symbol (r -> 0 limit of the transformed 3-D Green function
+minus the 2-D one; derivation in docs/hydro.md), with lambda = l / K,
+
+    A(lambda) = i (1 - 1/sqrt(1 - lambda^2)) - log(2/lambda)/pi
+                + acosh(1/lambda) / (pi sqrt(1 - lambda^2))            (0 < lambda < 1)
+    A(lambda) = i - log(2/lambda)/pi - (pi - acos(1/lambda)) / (pi sqrt(lambda^2 - 1))
+                                                                        (lambda > 1),
+
+even in lambda, A(0) = 0. The 2-D far field of the inner solution is
+(sigma_p + C (sigma_3 - conj sigma_3)) G2 - 2 i C conj(sigma_3) e^{Kz} cos(Ky) (sigma = the 2-D
+Kochin function H^+ of eq. 2.129), so matching gives
+
+    q = sigma_p + C (sigma_3 - conj sigma_3),    C = i (A q) / (2 conj sigma_3),
+
+a linear system along the ship for each symmetric mode (heave: sigma_p = sigma_3; pitch:
+sigma_p = -x' sigma_3). The integrable singularity of A at lambda = 1 (waves running along the
+ship) is averaged exactly over each discrete wavenumber bin of the FFT.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+FINE_POINTS = 257
+"""Uniform points along the hull on which the matching equation is solved."""
+OVERSAMPLE = 4
+"""FFT grid points per fine-grid interval (the hat functions are resolved exactly)."""
+PAD = 16.0
+"""Length of the periodic FFT domain in ship lengths (no wrap-around of the kernel)."""
+
+
+def interaction_symbol(lam: np.ndarray) -> np.ndarray:
+    """A(lambda) without its singular part S(lambda) (see :func:`singular_antiderivative`)."""
+    a = np.abs(np.asarray(lam, dtype=float))
+    out = np.empty(a.shape, dtype=complex)
+    one = np.abs(a - 1.0) < 1e-12
+    small = a < 1e-12
+    lo = (a < 1.0) & ~small & ~one
+    hi = (a > 1.0) & ~one
+    # A - S with S = -i / sqrt(1 - lam^2) (|lam| < 1), -1 / sqrt(lam^2 - 1) (|lam| > 1)
+    out[lo] = 1j + (-np.log(2.0 / a[lo]) + np.arccosh(1.0 / a[lo]) / np.sqrt(1.0 - a[lo] ** 2)
+                    ) / math.pi
+    out[hi] = 1j + (-np.log(2.0 / a[hi]) + np.arccos(1.0 / a[hi]) / np.sqrt(a[hi] ** 2 - 1.0)
+                    ) / math.pi
+    out[one] = 1j + (1.0 - math.log(2.0)) / math.pi
+    out[small] = 1j  # A(0) = 0 = (A - S)(0) + S(0), S(0) = -i
+    return out
+
+
+def singular_antiderivative(lam: np.ndarray) -> np.ndarray:
+    """Antiderivative of S(lambda): -i asin(lam) inside, continued by -+acosh(|lam|) outside."""
+    x = np.asarray(lam, dtype=float)
+    a = np.abs(x)
+    s = np.sign(x)
+    return np.where(a <= 1.0, -1j * np.arcsin(np.clip(x, -1, 1)),
+                    s * (-1j * math.pi / 2 - np.arccosh(np.maximum(a, 1.0))))
+
+
+def interaction_matrix(n: int, h: float, K: float) -> np.ndarray:
+    """T[i, j] = (A hat_j)(x_i) on a uniform grid of n points, spacing h.
+
+    The operator is a convolution, so T is Toeplitz: one FFT of a single hat function gives
+    every entry. The symbol's integrable singularity at |l| = K is averaged over each FFT bin.
+    """
+    L = (n - 1) * h
+    d = h / OVERSAMPLE
+    nf = 1 << int(math.ceil(math.log2(max(PAD * L / d, 16.0))))
+    ell = 2.0 * math.pi * np.fft.fftfreq(nf, d=d)
+    half = 0.5 * (2.0 * math.pi / (nf * d)) / K
+    lam = ell / K
+    sym = (singular_antiderivative(lam + half) - singular_antiderivative(lam - half)) \
+        / (2.0 * half) + interaction_symbol(lam)
+    m = np.arange(nf)
+    dist = np.minimum(m, nf - m) * d
+    hat = np.clip(1.0 - dist / h, 0.0, None)  # hat centred at index 0 (periodic)
+    resp = np.fft.ifft(np.fft.fft(hat) * sym)
+    idx = np.subtract.outer(np.arange(n), np.arange(n)) * OVERSAMPLE % nf
+    return resp[idx]
+
+
+def interaction_amplitudes(T: np.ndarray, sigma3: np.ndarray, sources: np.ndarray
+                           ) -> np.ndarray:
+    """C(x) (n_rhs, n) for the particular far fields ``sources`` (n_rhs, n) (matching)."""
+    s3c = np.conj(sigma3)
+    ok = np.abs(sigma3) > 1e-12 * max(float(np.abs(sigma3).max()), 1e-300)
+    w = np.zeros_like(sigma3, dtype=complex)
+    w[ok] = 0.5j * (sigma3[ok] / s3c[ok] - 1.0)
+    M = np.eye(len(sigma3)) - w[:, None] * T
+    q = np.linalg.solve(M, sources.T).T  # (n_rhs, n)
+    C = np.zeros_like(q)
+    Tq = q @ T.T
+    C[:, ok] = 0.5j * Tq[:, ok] / s3c[ok]
+    return C
+
+
+def _interp_complex(xf: np.ndarray, x: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """Linear interpolation of complex station data (last axis) onto xf."""
+    f = np.asarray(f)
+    flat = f.reshape(-1, f.shape[-1])
+    out = np.array([np.interp(xf, x, r.real) + 1j * np.interp(xf, x, r.imag) for r in flat])
+    return out.reshape(f.shape[:-1] + (xf.size,))
+
+
+def symmetric_interaction(sd, k: float, omega: float, betas: np.ndarray, rho: float,
+                          g: float) -> dict:
+    """Heave and pitch radiation and diffraction with the 3-D interaction (module docstring).
+
+    Station data are interpolated linearly onto a uniform grid of FINE_POINTS along the hull
+    (the matching amplitudes C have integrable logarithmic peaks at blunt ends). Returns the
+    corrected 2x2 (heave, pitch) added mass and damping ``A``, ``B`` (row = force), the
+    diffraction force and moment ``D3``, ``D5`` (n_beta,) from the Haskind relation with the
+    corrected potentials, and ``C`` (2, ns) at the stations for the drift force.
+    """
+    from .filon import filon_weights
+
+    x = sd.x
+    xf = np.linspace(x[0], x[-1], FINE_POINTS)
+    h = xf[1] - xf[0]
+    sig = _interp_complex(xf, x, sd.sigma3)
+    f33 = _interp_complex(xf, x, sd.f33)
+    T = interaction_matrix(FINE_POINTS, h, k)
+    C3, C5 = interaction_amplitudes(T, sig, np.array([sig, -xf * sig]))
+    im2 = 2j * np.imag(f33)
+    z = {(0, 0): f33 + C3 * im2, (0, 1): -xf * f33 + C5 * im2}
+    z[(1, 0)] = -xf * z[(0, 0)]
+    z[(1, 1)] = -xf * z[(0, 1)]
+    A = np.zeros((2, 2))
+    B = np.zeros((2, 2))
+    for (i, j), f in z.items():  # i: force (heave, pitch), j: motion
+        val = np.trapezoid(f, xf)
+        A[i, j] = -rho * val.real
+        B[i, j] = -rho * omega * val.imag
+    hp = _interp_complex(xf, x, sd.h_phi.T)  # (nb, nf)
+    dh = hp - _interp_complex(xf, x, sd.h_phic.T)
+    W = filon_weights(xf, k * np.cos(betas))  # (nb, nf)
+    D3 = -rho * g * np.sum(W * (-hp - C3[None, :] * dh), axis=1)
+    D5 = -rho * g * np.sum(W * (xf[None, :] * hp - C5[None, :] * dh), axis=1)
+    cs = np.array([np.interp(x, xf, c.real) + 1j * np.interp(x, xf, c.imag) for c in (C3, C5)])
+    return {"A": A, "B": B, "D3": D3, "D5": D5, "C": cs}
