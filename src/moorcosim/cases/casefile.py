@@ -136,6 +136,23 @@ class Case:
         _check_simulation(sim, FieldReader(self.path))
         return replace(self, simulation=sim)
 
+    def with_environment(self, **changes) -> Case:
+        """The same case with some environment values changed (SI, angles in rad)."""
+        env = replace(self.environment, **{k: v for k, v in changes.items() if v is not None})
+        for key in ("wave_height", "wave_period", "wind_speed", "current_speed", "ramp_time"):
+            v = getattr(env, key)
+            if not (math.isfinite(v) and v >= 0):
+                raise InputError(f"environment.{key}", v, "must be a finite number >= 0",
+                                 self.path)
+        return replace(self, environment=env)
+
+    def shortened(self, duration: float, ramp_time: float, dt: float | None = None) -> Case:
+        """A shorter version of the case (tests, quick looks): same loads, shorter ramp."""
+        case = self.with_environment(ramp_time=ramp_time)
+        if dt is not None:
+            case = case.with_simulation(dt=dt, line_dt=dt)
+        return case.with_simulation(duration=duration)
+
 
 _TOP = {"name", "description", "source", "vessel", "environment", "simulation", "lines"}
 _VESSEL = {"file", "table_file", "x", "y", "heading_deg", "mooring_3d"}
