@@ -135,6 +135,9 @@ def run_case(case: Case, out_dir: str | Path, mode: str = "fmu", progress: bool 
             unit.close()
         except Exception as exc:  # closing must not hide the run's own outcome
             log.warning("closing %s: %s", getattr(unit, "name", "vessel"), exc)
+    for h in list(log.handlers):  # a long-lived process (a sweep's worker) runs many cases
+        log.removeHandler(h)
+        h.close()
     bar.done(t_stop, status)
     return RunResult(status, message, t_stop, out, summary)
 

@@ -20,6 +20,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
             "co-simulate a case (vessel FMU + line FMUs) and write its results folder"),
     "plot": ("moorcosim_orchestrator.plots", "redraw the plots of a results folder"),
     "cases": ("moorcosim_orchestrator.casescmd", "list (and check) the case files"),
+    "sweep": ("moorcosim_orchestrator.sweep",
+              "run many cases on Dask distributed and gather one table, index and plots"),
 }
 
 

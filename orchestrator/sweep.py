@@ -1,0 +1,319 @@
+"""``moorcosim sweep SWEEP.toml``: many cases on Dask distributed, gathered into one table.
+
+One case per task, on a ``LocalCluster`` (one worker process per core by default, ``--workers
+N``) or an existing scheduler (``--scheduler ADDRESS`` or a scheduler file). Each case runs
+exactly as ``moorcosim run`` would (``sweep_worker.py``) into its own folder ``OUT/<case>/``;
+the sweep writes ``OUT/sweep.csv`` and ``OUT/sweep.nc`` (per-case results), ``OUT/index.json``
+and ``OUT/index.md`` (the case folders), and ``OUT/plots/`` (``sweep_table.py``).
+
+Resilience: a failing case is recorded with its error and the sweep goes on; a worker that
+dies mid-case has its task run again elsewhere (the task is idempotent); a re-run skips the
+cases whose folder holds a completed result of the same case (hash of the resolved case, the
+files it names and the mode); Ctrl-C stops the sweep, keeps every finished case and writes the
+table and index of what is done. The sweep file schema is in ``sweep_file.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import logging
+import os
+import signal
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from moorcosim.errors import MoorcosimError
+
+from .progress import _clock
+from .run import MODES
+from .sweep_file import Sweep, SweepCase, load_sweep, parse_assignment
+from .sweep_table import make_row, plot_sweep, write_index, write_tables
+from .sweep_worker import MARKER, CaseTask, run_case_task
+
+
+@dataclass
+class SweepResult:
+    out_dir: Path
+    rows: list[dict]
+    ran: list[str] = field(default_factory=list)  # run by this call
+    skipped: list[str] = field(default_factory=list)  # complete from an earlier call
+    interrupted: bool = False
+    wall_time_s: float = 0.0
+
+    @property
+    def failed(self) -> list[str]:
+        return [r["case"] for r in self.rows if r["status"] not in ("completed", "not run")]
+
+    @property
+    def completed(self) -> list[str]:
+        return [r["case"] for r in self.rows if r["status"] == "completed"]
+
+
+def default_workers() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
+
+
+def complete_record(folder: Path, sc: SweepCase, plots: bool) -> dict | None:
+    """The record of an earlier, complete run of the same case in ``folder``, else None."""
+    try:
+        record = json.loads((folder / MARKER).read_text())
+        summary = json.loads((folder / "summary.json").read_text())
+    except (OSError, ValueError):
+        return None
+    if (record.get("hash") != sc.hash or record.get("status") != "completed"
+            or summary.get("status") != "completed" or not (folder / "timeseries.nc").is_file()
+            or (plots and not record.get("plots"))):
+        return None
+    return {**record, "summary": summary}
+
+
+class SweepProgress:
+    """One line over the cases: done/total, failed, skipped, elapsed and ETA (stderr)."""
+
+    def __init__(self, total: int, skipped: int, enabled: bool = True, stream=None) -> None:
+        self.total, self.skipped = total, skipped
+        self.enabled = enabled
+        self.stream = stream or sys.stderr
+        self.start = time.monotonic()
+        self._tty = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self._last = 0.0
+
+    def update(self, done: int, failed: int, workers: int | None = None,
+               force: bool = False, last: str = "") -> None:
+        if not self.enabled:
+            return
+        now = time.monotonic()
+        if not force and (not self._tty or now - self._last < 1.0):
+            return
+        self._last = now
+        elapsed = now - self.start
+        todo = self.total - self.skipped
+        eta = elapsed / done * (todo - done) if done else float("nan")
+        width = 24
+        fill = int(width * (done + self.skipped) / self.total) if self.total else width
+        text = (f"sweep [{'#' * fill}{'.' * (width - fill)}] {done + self.skipped}/{self.total}"
+                f" cases ({self.skipped} skipped, {failed} failed), {_clock(elapsed)} elapsed, "
+                f"ETA {_clock(eta) if done else '?'}")
+        if workers is not None:
+            text += f", {workers} workers"
+        if last and not self._tty:
+            text += f"; {last}"
+        print(text.ljust(100), end="\r" if self._tty else "\n", file=self.stream, flush=True)
+
+    def done(self) -> None:
+        if self.enabled and self._tty:
+            print(file=self.stream, flush=True)
+
+
+@contextlib.contextmanager
+def _no_sigint():
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        yield
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)
+
+
+def _client(workers: int | None, scheduler: str | None):
+    """A client of the given scheduler, or of a new LocalCluster whose worker processes ignore
+    SIGINT (they inherit it ignored), so that Ctrl-C reaches only this process, which then
+    cancels the cases and closes the cluster in order."""
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        if Path(scheduler).is_file():
+            return Client(scheduler_file=scheduler, timeout=30), None
+        return Client(scheduler, timeout=30), None
+    with _no_sigint():
+        cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
+                               processes=True, host="127.0.0.1", dashboard_address=None,
+                               silence_logs=logging.ERROR)
+    return Client(cluster), cluster
+
+
+def _reconcile(result: SweepResult, rows: dict, names, by_name: dict, out: Path, plots: bool,
+               started_at: float) -> None:
+    """After an interruption (or a lost scheduler) the truth is on disk: a case whose record
+    was written (its result may have died with a worker, or it finished while the cluster
+    closed) is complete."""
+    for name in names:
+        if name in result.ran:
+            continue
+        rec = complete_record(out / name, by_name[name], plots)
+        if rec is not None and rec.get("started", 0.0) >= started_at:
+            result.ran.append(name)
+            rows[name] = make_row(by_name[name], name, "completed", rec["message"],
+                                  rec["summary"], ran=True)
+        else:
+            rows[name] = make_row(by_name[name], name, "not run",
+                                  "the sweep stopped before this case finished", {}, ran=False)
+
+
+def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int | None = None,
+              scheduler: str | None = None, progress: bool = True,
+              fmu_cache: str | Path | None = None, rerun: bool = False,
+              plots: bool | None = None) -> SweepResult:
+    """Run the cases of ``sweep`` not yet complete in ``out_dir`` and write the sweep's table,
+    index and plots. ``plots`` (default: the sweep file's) covers each case's plots and the
+    sweep's own."""
+    start, started_at = time.monotonic(), time.time()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    plots = sweep.plots if plots is None else plots
+    rows: dict[str, dict] = {}
+    result = SweepResult(out, [])
+    todo: list[SweepCase] = []
+    for sc in sweep.cases:
+        rec = None if rerun else complete_record(out / sc.name, sc, plots)
+        if rec is None:
+            todo.append(sc)
+            rows[sc.name] = make_row(sc, sc.name, "not run", "not run yet", {}, ran=False)
+        else:
+            result.skipped.append(sc.name)
+            rows[sc.name] = make_row(sc, sc.name, "completed", rec["message"], rec["summary"],
+                                     ran=False)
+    by_name = {sc.name: sc for sc in sweep.cases}
+
+    def write(final: bool) -> None:
+        ordered = [rows[sc.name] for sc in sweep.cases]
+        result.rows = ordered
+        result.wall_time_s = time.monotonic() - start
+        write_tables(out, ordered, sweep.cases, sweep.axes)
+        write_index(out, sweep, ordered, {"wall_time_s": result.wall_time_s,
+                                          "ran": result.ran, "skipped": result.skipped,
+                                          "interrupted": result.interrupted,
+                                          "hashes": {sc.name: sc.hash for sc in sweep.cases}})
+        if final and plots and not result.interrupted:
+            plot_sweep(out, ordered, sweep.cases)
+
+    bar = SweepProgress(len(sweep.cases), len(result.skipped), enabled=progress)
+    if not todo:
+        bar.update(0, 0, force=True, last="nothing to run")
+        write(final=True)
+        return result
+    if sweep.mode == "fmu":  # build once here; each worker copies and extracts them once
+        from .fmu_units import prepare_fmus
+
+        prepare_fmus(Path(fmu_cache) if fmu_cache else None)
+    client = cluster = None
+    futures: dict = {}
+    failed = 0
+    try:
+        client, cluster = _client(workers, scheduler)
+        for sc in todo:
+            task = CaseTask(sc.name, str((out / sc.name).resolve()), sc.data, sc.hash,
+                            sweep.mode, plots, str(fmu_cache) if fmu_cache else None)
+            cost = sc.case.simulation.n_steps * (1 + len(sc.case.lines))
+            fut = client.submit(run_case_task, task, pure=False, priority=cost,
+                                key=f"moorcosim-case-{sc.name}-{os.urandom(4).hex()}")
+            futures[fut] = sc.name
+        from distributed import wait
+
+        pending = set(futures)
+        bar.update(0, 0, len(client.nthreads()), force=True)
+        while pending:
+            try:
+                done, pending = wait(pending, timeout=1.0, return_when="FIRST_COMPLETED")
+            except TimeoutError:
+                bar.update(len(result.ran), failed, len(client.nthreads()))
+                continue
+            for fut in done:
+                name = futures[fut]
+                sc = by_name[name]
+                try:
+                    rec = fut.result()
+                except Exception as exc:  # e.g. KilledWorker: the case took workers down
+                    rec = {"status": "failed", "message": f"{type(exc).__name__}: {exc}",
+                           "summary": {}}
+                rows[name] = make_row(sc, name, rec["status"], rec["message"],
+                                      rec.get("summary") or {}, ran=True)
+                result.ran.append(name)
+                failed += rec["status"] != "completed"
+                bar.update(len(result.ran), failed, force=True,
+                           last=f"{name} {rec['status']}")
+            write(final=False)
+    except KeyboardInterrupt:
+        result.interrupted = True
+        for fut in futures:
+            fut.cancel()
+    finally:
+        bar.done()
+        with _no_sigint():  # a second Ctrl-C must not lose the table of what is done
+            if client is not None:
+                client.close()
+            if cluster is not None:
+                cluster.close()
+            if len(result.ran) < len(futures):
+                _reconcile(result, rows, futures.values(), by_name, out, plots, started_at)
+            write(final=True)
+    return result
+
+
+# ----------------------------------------------------------------------------------- CLI
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("sweep", help="sweep file (TOML): case files, or a base case and axes")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int,
+                       help=f"local worker processes (default: one per core, "
+                            f"{default_workers()} here)")
+    where.add_argument("--scheduler", help="address of a running Dask scheduler "
+                                           "(tcp://host:port) or its scheduler file")
+    p.add_argument("--out", help="results folder (default results/<sweep name>)")
+    p.add_argument("--mode", choices=MODES, help="override the sweep file's mode")
+    p.add_argument("--duration", type=float, help="override every case's simulated time, s")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a case key in every case (dotted, e.g. "
+                        "environment.ramp_time=200); repeatable")
+    p.add_argument("--rerun", action="store_true", help="run every case, complete or not")
+    p.add_argument("--fmu-cache", help="where the FMUs are built and each worker's folder is "
+                                       "(default $MOORCOSIM_FMU_CACHE or build/fmu-cache)")
+    p.add_argument("--no-plots", action="store_true", help="skip the case and sweep plots")
+    p.add_argument("--dry-run", action="store_true",
+                   help="list the cases and whether they are complete, run nothing")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        overrides = dict(parse_assignment(s) for s in args.set)
+        if args.duration is not None:
+            overrides["simulation.duration"] = args.duration
+        if args.workers is not None and args.workers < 1:
+            raise MoorcosimError(f"--workers = {args.workers}: must be >= 1")
+        sweep = load_sweep(args.sweep, overrides, args.mode)
+    except MoorcosimError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    out = Path(args.out) if args.out else Path("results") / sweep.name
+    plots = False if args.no_plots else None
+    if args.dry_run:
+        for sc in sweep.cases:
+            done = complete_record(out / sc.name, sc, sweep.plots if plots is None else plots)
+            print(f"{sc.name:24s} {sc.group:10s} {'complete' if done else 'to run':9s} "
+                  f"{sc.case.simulation.duration:8.0f} s {len(sc.case.lines):2d} lines")
+        print(f"{len(sweep.cases)} cases, mode {sweep.mode}, results in {out}")
+        return 0
+    result = run_sweep(sweep, out, workers=args.workers, scheduler=args.scheduler,
+                       progress=not args.quiet, fmu_cache=args.fmu_cache, rerun=args.rerun,
+                       plots=plots)
+    print(f"{len(result.ran)} cases run, {len(result.skipped)} skipped (complete), "
+          f"{len(result.failed)} failed, {len(result.completed)}/{len(result.rows)} complete, "
+          f"{_clock(result.wall_time_s)} wall")
+    for r in result.rows:
+        if r["status"] not in ("completed", "not run"):
+            print(f"  {r['case']}: {r['status']}: {r['message']}")
+    print(f"table: {out / 'sweep.csv'}; index: {out / 'index.md'}")
+    if result.interrupted:
+        print("interrupted: run the same command again to finish the missing cases")
+        return 130
+    return 1 if result.failed else 0
