@@ -22,6 +22,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "cases": ("moorcosim_orchestrator.casescmd", "list (and check) the case files"),
     "sweep": ("moorcosim_orchestrator.sweep",
               "run many cases on Dask distributed and gather one table, index and plots"),
+    "tables": ("moorcosim.hydro.cli",
+               "make the hydrodynamic table file (NSM strip theory) of a hull"),
 }
 
 

@@ -18,9 +18,9 @@ For the panel integrals the logarithms are split off and integrated analytically
     G = 1/(2 pi) (log r + log r1) + G_reg,
     G_reg = log(K)/pi - Re[F(W)]/pi + e^X sin|Y| - i e^X cos Y,   F(W) = e^W E1(W) + log W,
 
-where F is continuous at W = 0; G_reg is integrated with Gauss-Legendre points. Everything here
-is numba-compiled (``@njit(cache=True)``): the assembly of the influence matrices is the hot
-loop of the table generator.
+where F is continuous at W = 0; G_reg is integrated with Gauss-Legendre points (4, or 2 for
+panels far from the field point). Everything here is numba-compiled (``@njit(cache=True)``):
+the assembly of the influence matrices is the hot loop of the table generator.
 """
 
 from __future__ import annotations
@@ -32,11 +32,15 @@ from numba import njit
 
 EULER_GAMMA = 0.57721566490153286061
 
-# 4-point Gauss-Legendre rule on [0, 1]
+# 4-point and 2-point Gauss-Legendre rules on [0, 1]
 _GL_X = np.array([0.06943184420297371, 0.33000947820757187, 0.6699905217924281,
                   0.9305681557970262])
 _GL_W = np.array([0.17392742256872692, 0.3260725774312731, 0.3260725774312731,
                   0.17392742256872692])
+_GL2_X = np.array([0.21132486540518713, 0.7886751345948129])
+_GL2_W = np.array([0.5, 0.5])
+FAR = 4.0
+"""Panels farther than FAR panel lengths from the field point use the 2-point rule."""
 
 
 @njit(cache=True)
@@ -48,11 +52,13 @@ def _e1_series_parts(w: complex) -> tuple[complex, complex]:
     """
     s = 0j
     term = 1.0 + 0j
+    mw = -w
     for n in range(1, 400):
-        term = term * (-w) / n
-        add = -term / n
+        term = term * mw * (1.0 / n)
+        add = -term * (1.0 / n)
         s += add
-        if abs(add) <= 1e-17 * (abs(s) + 1e-300) and n > 3:
+        a2 = add.real * add.real + add.imag * add.imag
+        if a2 <= 1e-34 * (s.real * s.real + s.imag * s.imag) + 1e-300 and n > 3:
             break
     ew = np.exp(w)
     if w == 0:
@@ -90,37 +96,92 @@ def _e1_cfrac(w: complex) -> complex:
 
 @njit(cache=True)
 def _e1_asymptotic(w: complex) -> complex:
-    """e^w E1(w) ~ sum (-1)^n n! / w^(n+1), truncated at the smallest term (|w| > 35)."""
-    s = 0j
-    term = 1.0 / w
-    for n in range(1, 60):
+    """e^w E1(w) ~ sum_{n=0}^{15} (-1)^n n! / w^(n+1); error < 16!/|w|^17 < 1e-13 for |w| > 39."""
+    inv = 1.0 / w
+    term = inv
+    s = inv
+    for n in range(1, 16):
+        term = -term * n * inv
         s += term
-        nxt = -term * n / w
-        if abs(nxt) > abs(term):
-            break
-        term = nxt
-        if abs(term) < 1e-18 * abs(s):
-            s += term
-            break
     return s
 
 
 @njit(cache=True)
-def exp_e1(w: complex) -> tuple[complex, complex]:
-    """(e^w E1(w), F(w) = e^w E1(w) + log w) for w in the closed upper half plane.
-
-    On the negative real axis the limit from above (Im w = +0) is returned, which is the
-    branch eq. 2.40 needs (W = X + i |Y|).
-    """
+def _exp_e1_direct(w: complex) -> complex:
+    """e^w E1(w) by series, continued fraction or asymptotic series (slow, accurate)."""
     aw = abs(w)
     if aw < 2.0:
-        return _e1_series_parts(w)
-    if aw > 35.0:
-        f = _e1_asymptotic(w)
-        return f, f + np.log(w)
+        return _e1_series_parts(w)[0]
+    if aw > 39.0:
+        return _e1_asymptotic(w)
     if w.real < 0.0 and abs(w.imag) < -0.7 * w.real:
+        return _e1_series_parts(w)[0]
+    return _e1_cfrac(w)
+
+
+TABLE_STEP = 0.25
+TABLE_MAX = 40.0
+_NT = int(round(TABLE_MAX / TABLE_STEP)) + 1
+
+
+@njit(cache=True)
+def _build_table() -> np.ndarray:
+    t = np.empty((_NT, _NT), dtype=np.complex128)  # [i, j]: w = -i h + i (j h)
+    for i in range(_NT):
+        for j in range(_NT):
+            w = complex(-i * TABLE_STEP, j * TABLE_STEP)
+            t[i, j] = _exp_e1_direct(w) if (i > 0 or j > 0) else 0j
+    return t
+
+
+_TABLE = _build_table()
+
+
+@njit(cache=True)
+def _e1_taylor(w: complex) -> complex:
+    """e^w E1(w) from the nearest table node w0 by Taylor series (1 <= |w| <= TABLE_MAX).
+
+    f = e^w E1(w) satisfies f' = f - 1/w, so with d = w - w0 the coefficients follow from
+    c_n = (c_{n-1} - (-1)^(n-1) / w0^n) / n, exactly.
+    """
+    i = int(round(-w.real / TABLE_STEP))
+    j = int(round(w.imag / TABLE_STEP))
+    w0 = complex(-i * TABLE_STEP, j * TABLE_STEP)
+    d = w - w0
+    c = _TABLE[i, j]
+    inv = 1.0 / w0
+    p = inv  # (-1)^(n-1) / w0^n for n = 1
+    total = c
+    dn = 1.0 + 0j
+    for n in range(1, 30):
+        c = (c - p) / n
+        p = -p * inv
+        dn = dn * d
+        term = c * dn
+        total += term
+        if term.real * term.real + term.imag * term.imag < 1e-32 * (
+                total.real * total.real + total.imag * total.imag):
+            break
+    return total
+
+
+@njit(cache=True)
+def exp_e1(w: complex) -> tuple[complex, complex]:
+    """(e^w E1(w), F(w) = e^w E1(w) + log w) for w in the closed second quadrant.
+
+    On the negative real axis the limit from above (Im w = +0) is returned, which is the
+    branch eq. 2.40 needs (W = X + i |Y|). Series for |w| < 1, table + Taylor series up to
+    |w| = 39, asymptotic series beyond.
+    """
+    a2 = w.real * w.real + w.imag * w.imag
+    if a2 < 1.0:
         return _e1_series_parts(w)
-    f = _e1_cfrac(w)
+    if a2 > 39.0**2:
+        f = _e1_asymptotic(w)
+    elif w.real > 0.0 or w.imag < 0.0:
+        f = _exp_e1_direct(w)
+    else:
+        f = _e1_taylor(w)
     return f, f + np.log(w)
 
 
@@ -193,12 +254,15 @@ def panel_influence(py: float, pz: float, ay: float, az: float, by: float, bz: f
     ilog1, idn1 = _log_segment(py, pz, ay, -az, ty, -tz, ny, -nz, h, False)
     S = complex(inv2pi * (ilog + ilog1))
     D = complex(inv2pi * (idn + idn1))
-    for k in range(4):
-        s = _GL_X[k] * h
+    far = math.hypot(py - 0.5 * (ay + by), pz - 0.5 * (az + bz)) > FAR * h
+    xs = _GL2_X if far else _GL_X
+    ws = _GL2_W if far else _GL_W
+    for k in range(xs.shape[0]):
+        s = xs[k] * h
         qy = ay + s * ty
         qz = az + s * tz
         g, ge, gz = green_regular(py, pz, qy, qz, K)
-        wk = _GL_W[k] * h
+        wk = ws[k] * h
         S += wk * g
         D += wk * (ge * ny + gz * nz)
     return S, D

@@ -46,10 +46,10 @@ from .green2d import assemble_symmetric
 N_BASE_PANELS = 40
 """Panels on the half contour at low frequency (refined near corners and the waterline)."""
 
-WAVELENGTH_PER_PANEL = 16.0
+WAVELENGTH_PER_PANEL = 32.0
 """At least this many waterline panels per wavelength (panel size near the free surface)."""
 
-GROWTH = 0.25
+GROWTH = 0.15
 """Panel size grows by at most this fraction of the distance from a corner or the waterline."""
 
 CORNER_ANGLE_DEG = 30.0

@@ -39,28 +39,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..constants import GRAVITY
+from ..errors import InputError
 from .filon import filon_weights, phase_integrals
 from .geometry import Hull
 from .section_bem import N_BASE_PANELS, SectionSolution, panelize, solve_section
 
 DOF_NAMES = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
-METHODS = ("auto", "unified", "strip", "strip-2.55")
-"""``unified``: NSM sections with the hull's longitudinal slope in the diffraction condition and
-the 3-D interaction correction of :mod:`moorcosim.hydro.unified` for heave and pitch;
-``strip``: the thesis's NSM (eq. 2.45: no n_x), diffraction solved with the eq. 2.54 condition;
-``strip-2.55``: the same with the diffraction potential of eq. 2.55; ``auto`` (default):
-``unified`` for hulls whose end sections close (zero breadth), ``strip`` for blunt ends (a
-transom or box end face violates the slender-body matching of the interaction correction)."""
+METHODS = ("unified", "strip", "strip-2.55")
+"""``unified`` (default): NSM sections with the hull's longitudinal slope in the diffraction
+condition, and the 3-D interaction correction of :mod:`moorcosim.hydro.unified` for heave and
+pitch; ``strip``: the thesis's NSM (eq. 2.45: no n_x), diffraction solved with the eq. 2.54
+condition; ``strip-2.55``: the same with the diffraction potential of eq. 2.55."""
 
 
-def resolve_method(hull: Hull, method: str) -> str:
-    """The variant ``auto`` stands for on this hull."""
+def resolve_method(method: str) -> str:
     if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}")
-    if method != "auto":
-        return method
-    closed = hull.stations[0].is_degenerate and hull.stations[-1].is_degenerate
-    return "unified" if closed else "strip"
+        raise InputError("method", method, "one of " + ", ".join(METHODS))
+    return method
 
 
 @dataclass
@@ -128,7 +123,7 @@ def station_data(hull: Hull, wavenumber: float, betas: np.ndarray, *,
                  method: str = "unified", n_base: int = N_BASE_PANELS,
                  g: float = GRAVITY) -> StationData:
     """Solve every distinct section at ``wavenumber`` and collect the sectional quantities."""
-    method = resolve_method(hull, method)
+    method = resolve_method(method)
     k = float(wavenumber)
     mp = hull.mass_properties()
     xg, _, zg = mp.centre_of_gravity

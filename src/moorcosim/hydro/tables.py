@@ -82,7 +82,7 @@ def surge_froude_krylov(hull: Hull, k: float, betas: np.ndarray, rho: float, g: 
 
 def compute_tables(hull: Hull, lambda_over_L: np.ndarray = DEFAULT_LAMBDA_OVER_L,
                    wave_direction_deg: np.ndarray = DEFAULT_DIRECTIONS_DEG, *,
-                   method: str = "auto", n_base: int = N_BASE_PANELS,
+                   method: str = "unified", n_base: int = N_BASE_PANELS,
                    drift_roll_damping: float = DRIFT_ROLL_DAMPING, g: float = GRAVITY,
                    progress: Callable[[int, int, float], None] | None = None) -> xr.Dataset:
     """The hydrodynamic tables of ``hull`` (docs/tables-format.md) as an xarray Dataset."""
@@ -95,7 +95,7 @@ def compute_tables(hull: Hull, lambda_over_L: np.ndarray = DEFAULT_LAMBDA_OVER_L
         raise InputError("wave_direction_deg", wave_direction_deg,
                          "increasing values in [0, 360)")
     betas = np.radians(deg)
-    method = resolve_method(hull, method)
+    method = resolve_method(method)
     L, rho = hull.L_pp, hull.rho
     omega, kk = wave_frequencies(lol, L, g)
     hs = hydrostatics(hull, g)
@@ -118,7 +118,7 @@ def compute_tables(hull: Hull, lambda_over_L: np.ndarray = DEFAULT_LAMBDA_OVER_L
         A[iw], B[iw] = strip_radiation(sd)
         FK[iw], DF[iw] = strip_excitation(sd, k, betas, rho, g)
         if method == "unified":
-            u = symmetric_interaction(sd, k, w, betas, rho, g)
+            u = symmetric_interaction(sd, k, w, betas, rho, g, hull.B)
             ix = np.ix_([2, 4], [2, 4])
             A[iw][ix] = u["A"]
             B[iw][ix] = u["B"]

@@ -41,6 +41,10 @@ OVERSAMPLE = 4
 """FFT grid points per fine-grid interval (the hat functions are resolved exactly)."""
 PAD = 16.0
 """Length of the periodic FFT domain in ship lengths (no wrap-around of the kernel)."""
+CUTOFF_BEAMS = 6.0
+"""The symbol is applied for longitudinal wavenumbers l up to about CUTOFF_BEAMS / B (a steep
+window exp(-(l B / CUTOFF_BEAMS)^8)): the line-source matching assumes l B << 1; beyond,
+w A approaches 1 (A grows like log l) and the matching equation becomes ill-conditioned."""
 
 
 def interaction_symbol(lam: np.ndarray) -> np.ndarray:
@@ -70,7 +74,7 @@ def singular_antiderivative(lam: np.ndarray) -> np.ndarray:
                     s * (-1j * math.pi / 2 - np.arccosh(np.maximum(a, 1.0))))
 
 
-def interaction_matrix(n: int, h: float, K: float) -> np.ndarray:
+def interaction_matrix(n: int, h: float, K: float, beam: float | None = None) -> np.ndarray:
     """T[i, j] = (A hat_j)(x_i) on a uniform grid of n points, spacing h.
 
     The operator is a convolution, so T is Toeplitz: one FFT of a single hat function gives
@@ -84,6 +88,8 @@ def interaction_matrix(n: int, h: float, K: float) -> np.ndarray:
     lam = ell / K
     sym = (singular_antiderivative(lam + half) - singular_antiderivative(lam - half)) \
         / (2.0 * half) + interaction_symbol(lam)
+    if beam is not None:
+        sym = sym * np.exp(-((ell * beam / CUTOFF_BEAMS) ** 8))
     m = np.arange(nf)
     dist = np.minimum(m, nf - m) * d
     hat = np.clip(1.0 - dist / h, 0.0, None)  # hat centred at index 0 (periodic)
@@ -116,14 +122,17 @@ def _interp_complex(xf: np.ndarray, x: np.ndarray, f: np.ndarray) -> np.ndarray:
 
 
 def symmetric_interaction(sd, k: float, omega: float, betas: np.ndarray, rho: float,
-                          g: float) -> dict:
+                          g: float, beam: float) -> dict:
     """Heave and pitch radiation and diffraction with the 3-D interaction (module docstring).
 
-    Station data are interpolated linearly onto a uniform grid of FINE_POINTS along the hull
+    The exciting force comes from the Haskind relation E_j = -rho g H_j(beta + pi) with the
+    corrected potentials (plus :func:`end_face_terms`); its Froude-Krylov part is replaced by the
+    exact one by the caller, so only the diffraction part D = E - FK is returned. Station data
+    are interpolated linearly onto a uniform grid of FINE_POINTS along the hull
     (the matching amplitudes C have integrable logarithmic peaks at blunt ends). Returns the
     corrected 2x2 (heave, pitch) added mass and damping ``A``, ``B`` (row = force), the
     diffraction force and moment ``D3``, ``D5`` (n_beta,) from the Haskind relation with the
-    corrected potentials, and ``C`` (2, ns) at the stations for the drift force.
+    corrected potentials, and ``C`` (2, ns) at the stations.
     """
     from .filon import filon_weights
 
@@ -132,7 +141,7 @@ def symmetric_interaction(sd, k: float, omega: float, betas: np.ndarray, rho: fl
     h = xf[1] - xf[0]
     sig = _interp_complex(xf, x, sd.sigma3)
     f33 = _interp_complex(xf, x, sd.f33)
-    T = interaction_matrix(FINE_POINTS, h, k)
+    T = interaction_matrix(FINE_POINTS, h, k, beam)
     C3, C5 = interaction_amplitudes(T, sig, np.array([sig, -xf * sig]))
     im2 = 2j * np.imag(f33)
     z = {(0, 0): f33 + C3 * im2, (0, 1): -xf * f33 + C5 * im2}
@@ -150,4 +159,41 @@ def symmetric_interaction(sd, k: float, omega: float, betas: np.ndarray, rho: fl
     D3 = -rho * g * np.sum(W * (-hp - C3[None, :] * dh), axis=1)
     D5 = -rho * g * np.sum(W * (xf[None, :] * hp - C5[None, :] * dh), axis=1)
     cs = np.array([np.interp(x, xf, c.real) + 1j * np.interp(x, xf, c.imag) for c in (C3, C5)])
+    f3, f5 = end_face_terms(sd, cs, k, betas)
+    D3 += -rho * g * f3
+    D5 += -rho * g * f5
     return {"A": A, "B": B, "D3": D3, "D5": D5, "C": cs}
+
+
+def end_face_terms(sd, C: np.ndarray, k: float, betas: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Haskind terms of blunt end faces (transoms, box ends), which no section represents.
+
+    On a vertical end face at x'_e with normal n_x = +-1 the Kochin integrand of a radiation
+    potential is -phi d/dn e = -phi (i k cos(beta) n_x) e (theta = beta + pi). The face's
+    potential is estimated from the end section's contour potential (with its interaction
+    correction) by radial projection from the waterline centre: the triangle between the centre
+    and a contour panel carries that panel's value. Returns the terms of H_3 and H_5 (n_beta,),
+    with their x-phase; zero for hulls whose end sections close.
+    """
+    h3 = np.zeros(len(betas), dtype=complex)
+    h5 = np.zeros(len(betas), dtype=complex)
+    for idx, nx in ((0, -1.0), (len(sd.x) - 1, 1.0)):
+        sol = sd.solutions[idx]
+        if sol is None:
+            continue
+        hc = sol.half
+        phi3 = sol.phi[1][:hc.n]
+        hom = phi3 - np.conj(phi3)
+        p3 = phi3 + C[0, idx] * hom
+        p5 = -sd.x[idx] * phi3 + C[1, idx] * hom
+        area = 0.5 * np.abs(hc.ay * hc.bz - hc.az * hc.by)  # triangles (0,0)-a-b
+        cy = (hc.ay + hc.by) / 3.0
+        cz = (hc.az + hc.bz) / 3.0
+        s = np.sin(betas)[:, None]
+        cb = np.cos(betas)
+        e = np.exp(k * cz)[None, :] * 2.0 * np.cos(k * cy[None, :] * s) * area[None, :]
+        fac = -1j * k * cb * nx * np.exp(1j * k * sd.x[idx] * cb)
+        h3 += fac * (e @ p3)
+        h5 += fac * (e @ p5)
+    return h3, h5

@@ -1,0 +1,62 @@
+"""``moorcosim tables``: make the hydrodynamic table file of a hull (docs/hydro.md).
+
+    moorcosim tables --hull default --out tables/esso_osaka.nc
+    moorcosim tables --hull src/moorcosim/data/hulls/box_barge.toml --out barge.nc --coarse
+
+``--hull`` is ``default`` (the ESSO OSAKA parametric approximation), an offsets file
+(``[[station]]`` tables) or a particulars file (L_pp, B, d, Cb, ...). The default grid is thesis
+Table 2.4 (lambda/L 0.01-2.00 step 0.01, headings every 10 deg); ``--coarse`` is lambda/L
+0.1-2.0 step 0.1 and headings every 30 deg.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from ..errors import InputError
+from .strip import METHODS
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--hull", required=True,
+                        help="default | OFFSETS.toml | particulars.toml")
+    parser.add_argument("--out", required=True, help="the netCDF table file to write")
+    parser.add_argument("--coarse", action="store_true",
+                        help="lambda/L 0.1-2.0 step 0.1, headings every 30 deg (for tests)")
+    parser.add_argument("--method", choices=METHODS, default="unified",
+                        help="unified (default: NSM + 3-D interaction for heave/pitch), "
+                             "strip (the thesis's NSM), strip-2.55 (NSM, diffraction eq. 2.55)")
+    parser.add_argument("--quiet", action="store_true", help="no progress lines")
+
+
+def run(args: argparse.Namespace) -> int:
+    from .hulls import load_hull
+    from .tables import (
+        COARSE_DIRECTIONS_DEG,
+        COARSE_LAMBDA_OVER_L,
+        DEFAULT_DIRECTIONS_DEG,
+        DEFAULT_LAMBDA_OVER_L,
+        compute_tables,
+        write_tables,
+    )
+
+    try:
+        hull = load_hull(args.hull)
+    except InputError as e:
+        print(f"moorcosim tables: {e}", file=sys.stderr)
+        return 2
+    lol = COARSE_LAMBDA_OVER_L if args.coarse else DEFAULT_LAMBDA_OVER_L
+    dirs = COARSE_DIRECTIONS_DEG if args.coarse else DEFAULT_DIRECTIONS_DEG
+
+    def progress(i: int, n: int, elapsed: float) -> None:
+        if not args.quiet and (i == n or i % max(1, n // 20) == 0):
+            eta = elapsed / i * (n - i)
+            print(f"  {i}/{n} frequencies, {elapsed:.1f} s, ETA {eta:.0f} s", flush=True)
+
+    print(f"hull: {hull.name} ({len(hull.stations)} stations, L_pp = {hull.L_pp} m, "
+          f"displacement {hull.volume:.1f} m3); {len(lol)} wavelengths x {len(dirs)} headings")
+    ds = compute_tables(hull, lol, dirs, method=args.method, progress=progress)
+    path = write_tables(ds, args.out)
+    print(f"wrote {path} (method {ds.attrs['strip_method']})")
+    return 0

@@ -1,0 +1,71 @@
+"""The special functions against independent quadrature: the exponential integral of the
+Green function (eq. 2.40) and the 3-D interaction symbol of the unified-theory correction."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from moorcosim.hydro.green2d import exp_e1, green_regular
+from moorcosim.hydro.unified import interaction_symbol
+
+
+def _e1_integral(w: complex) -> complex:
+    """e^w E1(w) = int_0^inf e^-t / (t + w) dt (|arg w| < pi)."""
+    re = quad(lambda t: (math.exp(-t) / (t + w)).real, 0, np.inf, limit=400)[0]
+    im = quad(lambda t: (math.exp(-t) / (t + w)).imag, 0, np.inf, limit=400)[0]
+    return re + 1j * im
+
+
+@pytest.mark.parametrize("r", [0.05, 0.9, 1.1, 3.0, 9.0, 20.0, 38.0, 39.5, 60.0])
+@pytest.mark.parametrize("ang_deg", [90.0, 120.0, 150.0, 175.0])
+def test_exp_e1_against_integral(r: float, ang_deg: float) -> None:
+    w = r * complex(math.cos(math.radians(ang_deg)), math.sin(math.radians(ang_deg)))
+    f, F = exp_e1(w)
+    ref = _e1_integral(w)
+    assert abs(f - ref) < 1e-9 * abs(ref)
+    assert F == pytest.approx(ref + np.log(w), rel=1e-9, abs=1e-9)
+
+
+def test_green_function_free_surface_condition_and_far_field() -> None:
+    """dG/dz = K G on z = 0 (thesis eq. 2.30) and G ~ -i e^{K(z+zeta)} e^{iK|y-eta|}."""
+    K, eta, zeta = 1.3, 0.2, -0.7
+    # G = (log r + log r1)/(2 pi) + G_reg; check the condition by finite differences in z
+    def G(y: float, z: float) -> complex:
+        r = math.hypot(y - eta, z - zeta)
+        r1 = math.hypot(y - eta, z + zeta)
+        return (math.log(r) + math.log(r1)) / (2 * math.pi) + green_regular(y, z, eta, zeta,
+                                                                             K)[0]
+    for y in (0.5, 2.0, 5.0):
+        h = 1e-6
+        dz = (G(y, 0.0) - G(y, -h)) / h
+        assert dz == pytest.approx(K * G(y, -h / 2), rel=1e-4, abs=1e-6)
+    y = 60.0
+    far = -1j * math.exp(K * (-0.3 + zeta)) * np.exp(1j * K * abs(y - eta))
+    assert G(y, -0.3) == pytest.approx(far, abs=2e-3)
+
+
+@pytest.mark.parametrize("lam", [0.1, 0.5, 0.9, 0.99, 1.01, 1.5, 3.0, 20.0])
+def test_interaction_symbol_against_its_integral(lam: float) -> None:
+    """A(l/K) = -(1/pi) PV int_0^inf [1/(sqrt(mu^2 + lam^2) - 1 - i0) - 1/(mu - 1 - i0)] dmu,
+    the r -> 0 limit of the x-transformed 3-D Green function minus the 2-D one."""
+    def f(m: float) -> float:
+        return 1 / (math.sqrt(m * m + lam * lam) - 1) - 1 / (m - 1)
+
+    b = quad(lambda m: 1.0, 0, 3, weight="cauchy", wvar=1.0)[0]
+    tail = quad(f, 3, np.inf)[0]
+    if lam < 1:
+        m0 = math.sqrt(1 - lam * lam)
+        a = quad(lambda m: (m - m0) / (math.sqrt(m * m + lam * lam) - 1), 0, 3,
+                 weight="cauchy", wvar=m0)[0]
+        im = 1 - 1 / m0
+    else:
+        a = quad(lambda m: 1 / (math.sqrt(m * m + lam * lam) - 1), 0, 3)[0]
+        im = 1.0
+    ref = -(a - b + tail) / math.pi + 1j * im
+    S = -1j / math.sqrt(1 - lam**2) if lam < 1 else -1 / math.sqrt(lam**2 - 1)
+    assert complex(interaction_symbol(np.array([lam]))[0]) + S == pytest.approx(ref, rel=1e-7)
+    assert complex(interaction_symbol(np.array([0.0]))[0]) - 1j == pytest.approx(0.0, abs=1e-12)
