@@ -124,6 +124,15 @@ def _no_sigint():
             signal.signal(signal.SIGINT, previous)
 
 
+def _drop_fmu_paths() -> None:
+    """Remove the FMU resources folders that pythonfmu puts on sys.path when FMUs run in this
+    process: a worker process started now inherits sys.path and would import the bundled
+    moorcosim from that shared extraction folder instead of the installed one."""
+    from moorcosim.provenance import BUNDLE_FILE
+
+    sys.path[:] = [p for p in sys.path if not (Path(p) / BUNDLE_FILE).is_file()]
+
+
 def _client(workers: int | None, scheduler: str | None):
     """A client of the given scheduler, or of a new LocalCluster whose worker processes ignore
     SIGINT (they inherit it ignored), so that Ctrl-C reaches only this process, which then
@@ -208,7 +217,10 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int | None = None,
     client = cluster = None
     futures: dict = {}
     failed = 0
+    saved_path = list(sys.path)
     try:
+        if not scheduler:
+            _drop_fmu_paths()  # for the cluster's life: its worker processes inherit sys.path
         client, cluster = _client(workers, scheduler)
         for sc in todo:
             task = CaseTask(sc.name, str((out / sc.name).resolve()), sc.data, sc.hash,
@@ -253,6 +265,7 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int | None = None,
                 client.close()
             if cluster is not None:
                 cluster.close()
+            sys.path[:] = saved_path
             if len(result.ran) < len(futures):
                 _reconcile(result, rows, futures.values(), by_name, out, plots, started_at)
             write(final=True)
