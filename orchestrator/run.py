@@ -147,6 +147,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("case", help="case file (TOML)")
     p.add_argument("--duration", type=float, help="override the simulated time, s")
     p.add_argument("--dt", type=float, help="override the communication step, s")
+    p.add_argument("--ramp", type=float, help="override the ramp time of the loads, s (for "
+                                               "short runs: the thesis ramps over 5500 s)")
     p.add_argument("--out", help="results folder (default results/<case name>)")
     p.add_argument("--mode", choices=MODES, default="fmu",
                    help="fmu: co-simulation through the FMUs (default); inprocess: the same "
@@ -163,6 +165,8 @@ def run(args: argparse.Namespace) -> int:
                                                                 case.simulation.line_dt))
         if args.duration is not None:
             case = case.with_simulation(duration=args.duration)
+        if args.ramp is not None:
+            case = case.with_environment(ramp_time=args.ramp)
     except MoorcosimError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
