@@ -8,7 +8,6 @@ from __future__ import annotations
 import logging
 from importlib import resources
 
-import numpy as np
 import pytest
 
 from moorcosim.hydro.capytaine_compare import compare, within

@@ -130,8 +130,9 @@ def test_reads_a_capytaine_dataset(tmp_path) -> None:
     a33 = ours["added_mass"].sel(radiating_dof="Heave", influenced_dof="Heave").values
     b = t["added_mass"].sel(radiating_dof="Heave", influenced_dof="Heave").values
     assert a33 == pytest.approx(b, rel=0.25)  # same physics, same order (not a validation)
-    with pytest.raises(Exception, match="L_pp"):
-        read_tables(path)
+    bare = read_tables(path)  # without the ship length: no lambda/L, same ordering
+    assert "lambda_over_L" not in bare.coords and "L_pp" not in bare.attrs
+    assert np.all(np.diff(bare["omega"].values) < 0)
 
 
 def test_cli_coarse_default_table_under_a_minute(tmp_path, capsys) -> None:

@@ -202,7 +202,8 @@ def plot(ours: dict, theirs: dict, title: str, path: str) -> None:
             ax = axes[row, col]
             key = f"{name}_{h:g}"
             ax.plot(theirs["lambda_over_L"], theirs[key], "k-", label="Capytaine 3-D BEM")
-            ax.plot(ours["lambda_over_L"], ours[key], "ro--", ms=4, label="moorcosim NSM strips")
+            ax.plot(ours["lambda_over_L"], ours[key], "ro--", ms=4,
+                    label="moorcosim strips (unified)")
             ax.set_ylabel(label)
             ax.set_title(f"{name}, beta = {h:g} deg ({'head' if h == 180 else 'beam'} sea)")
             ax.grid(True, alpha=0.3)

@@ -32,22 +32,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from .hulls import load_hull
-    from .tables import (
-        COARSE_DIRECTIONS_DEG,
-        COARSE_LAMBDA_OVER_L,
-        DEFAULT_DIRECTIONS_DEG,
-        DEFAULT_LAMBDA_OVER_L,
-        compute_tables,
-        write_tables,
-    )
+    from .tables import compute_tables, table_grid, write_tables
 
     try:
         hull = load_hull(args.hull)
     except InputError as e:
         print(f"moorcosim tables: {e}", file=sys.stderr)
         return 2
-    lol = COARSE_LAMBDA_OVER_L if args.coarse else DEFAULT_LAMBDA_OVER_L
-    dirs = COARSE_DIRECTIONS_DEG if args.coarse else DEFAULT_DIRECTIONS_DEG
+    lol, dirs = table_grid(args.coarse)
 
     def progress(i: int, n: int, elapsed: float) -> None:
         if not args.quiet and (i == n or i % max(1, n // 20) == 0):

@@ -42,6 +42,15 @@ DEFAULT_DIRECTIONS_DEG = np.arange(0, 360, 10)
 """Wave directions beta = mu (0 = following sea) over the full circle, every 10 deg."""
 COARSE_LAMBDA_OVER_L = np.round(np.arange(1, 21) * 0.1, 1)
 COARSE_DIRECTIONS_DEG = np.arange(0, 360, 30)
+
+
+def table_grid(coarse: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """(lambda/L, wave directions in deg): thesis Table 2.4, or the coarse grid for tests."""
+    if coarse:
+        return COARSE_LAMBDA_OVER_L, COARSE_DIRECTIONS_DEG
+    return DEFAULT_LAMBDA_OVER_L, DEFAULT_DIRECTIONS_DEG
+
+
 DRIFT_ROLL_DAMPING = 0.05
 """Additional roll damping (fraction of critical) in the motions used for the drift force."""
 
@@ -251,7 +260,10 @@ def read_tables(source: str | Path | xr.Dataset, L_pp: float | None = None) -> x
     Returns complex variables as complex arrays, dims ordered as docs/tables-format.md, the
     frequencies in order of increasing lambda_over_L, ``wave_direction`` in [0, 2 pi), and zero
     drift variables (attribute ``drift_available = 0``) when the source has none.
-    ``L_pp`` is needed for a Capytaine dataset (it has no ship length).
+    ``L_pp`` gives a Capytaine dataset (which has no ship length) its ``lambda_over_L``
+    coordinate; without it that coordinate is absent (the frequencies are still ordered by
+    decreasing omega, i.e. increasing wavelength) and the user computes lambda/L with its own
+    length.
     """
     if isinstance(source, xr.Dataset):
         ds = source.load()
@@ -278,16 +290,19 @@ def read_tables(source: str | Path | xr.Dataset, L_pp: float | None = None) -> x
     rho = _scalar(ds, "rho")
     g = _scalar(ds, "g", GRAVITY)
     L = L_pp if L_pp is not None else _scalar(ds, "L_pp")
-    if L is None or not L > 0:
-        raise InputError("L_pp", L, "the ship length (attribute L_pp or the L_pp argument)",
+    if L is not None and not L > 0:
+        raise InputError("L_pp", L, "a positive ship length (attribute L_pp or argument)",
                          where)
     depth = _scalar(ds, "water_depth", math.inf)
     drop = [c for c in ("rho", "g", "water_depth", "forward_speed", "body_name", "L_pp")
             if c in ds.coords and ds[c].size == 1]
     ds = ds.reset_coords(drop, drop=True) if drop else ds
     omega = ds["omega"].values
-    ds = ds.assign_coords(lambda_over_L=("omega", 2 * math.pi * g / omega**2 / L))
-    ds = ds.sortby("lambda_over_L")
+    if L is not None:
+        ds = ds.assign_coords(lambda_over_L=("omega", 2 * math.pi * g / omega**2 / L))
+    elif "lambda_over_L" in ds.coords:
+        ds = ds.drop_vars("lambda_over_L")
+    ds = ds.sortby("omega", ascending=False)
     wd = np.mod(ds["wave_direction"].values, 2 * math.pi)
     ds = ds.assign_coords(wave_direction=wd).sortby("wave_direction")
     order = {
@@ -305,7 +320,9 @@ def read_tables(source: str | Path | xr.Dataset, L_pp: float | None = None) -> x
         if name not in ds:
             ds[name] = xr.zeros_like(ds["excitation_force"].isel(influenced_dof=0).real)
             available = 0 if name != "drift_force_x" else available
-    ds.attrs.update({"rho": rho, "g": g, "L_pp": L, "water_depth": depth})
+    ds.attrs.update({"rho": rho, "g": g, "water_depth": depth})
+    if L is not None:
+        ds.attrs["L_pp"] = L
     ds.attrs.setdefault("drift_available", available)
     if not available:
         ds.attrs["drift_available"] = 0
