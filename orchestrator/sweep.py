@@ -27,6 +27,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import dask
+
 from moorcosim.errors import MoorcosimError
 
 from .progress import _clock
@@ -52,6 +54,12 @@ class SweepResult:
     @property
     def completed(self) -> list[str]:
         return [r["case"] for r in self.rows if r["status"] == "completed"]
+
+
+# the local workers run one long Python loop each: no statistical profiler sampling its stack
+# every 10 ms, no GIL monitor (the nanny hands this configuration to its worker process)
+WORKER_CONFIG = {"distributed.worker.profile.enabled": False,
+                 "distributed.admin.system-monitor.gil.enabled": False}
 
 
 def default_workers() -> int:
@@ -143,7 +151,7 @@ def _client(workers: int | None, scheduler: str | None):
         if Path(scheduler).is_file():
             return Client(scheduler_file=scheduler, timeout=30), None
         return Client(scheduler, timeout=30), None
-    with _no_sigint():
+    with _no_sigint(), dask.config.set(WORKER_CONFIG):
         cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
                                processes=True, host="127.0.0.1", dashboard_address=None,
                                silence_logs=logging.ERROR)

@@ -3,8 +3,9 @@ the case folders (index.json, index.md) and the comparison plots (plots/).
 
 A row holds the case, its group, status and message, the environment it ran in, the swept
 axis values, wall time and real-time factor, the maximum offset (overall and after the ramp),
-the extremes of the motions, and per line the maximum, mean and minimum fairlead tension and
-the maximum anchor tension. Numbers are copied from each case's summary.json unrounded.
+the extremes of the motions (overall and after the ramp), and per line the maximum, mean and
+minimum fairlead tension and the maximum anchor tension. Numbers are copied from each case's
+summary.json unrounded.
 """
 
 from __future__ import annotations
@@ -61,10 +62,11 @@ def make_row(sc, folder: str, status: str, message: str, summary: dict, ran: boo
     tmax = [(s["max_tension"], n) for n, s in lines.items()]
     row["max_tension_all_lines"] = max(tmax)[0] if tmax else math.nan
     row["max_tension_line"] = max(tmax)[1] if tmax else ""
-    motions = summary.get("motions", {})
-    for m in MOTION_EXTREMES:
-        row[f"{m}_min"] = motions.get(m, {}).get("min", math.nan)
-        row[f"{m}_max"] = motions.get(m, {}).get("max", math.nan)
+    for key, suffix in (("motions", ""), ("motions_after_ramp", "_after_ramp")):
+        motions = summary.get(key, {})
+        for m in MOTION_EXTREMES:
+            row[f"{m}_min{suffix}"] = motions.get(m, {}).get("min", math.nan)
+            row[f"{m}_max{suffix}"] = motions.get(m, {}).get("max", math.nan)
     for ln in sc.case.lines:
         s = lines.get(ln.name, {})
         for k in LINE_STATS:
@@ -89,7 +91,8 @@ def write_tables(out: Path, rows: list[dict], cases, axes: list[str]) -> list[Pa
     lines = _line_names(rows, cases)
     head = ["case", "group", "status", "message", "folder", "ran", *CASE_COLUMNS, *axes,
             *SCALARS, "max_tension_line",
-            *[f"{m}_{e}" for m in MOTION_EXTREMES for e in ("min", "max")]]
+            *[f"{m}_{e}{a}" for a in ("", "_after_ramp") for m in MOTION_EXTREMES
+              for e in ("min", "max")]]
     cols = head + [f"{ln}_{k}" for ln in lines for k in LINE_STATS]
     df = pd.DataFrame([{c: r.get(c, math.nan) for c in cols} for r in rows], columns=cols)
     csv = out / "sweep.csv"
@@ -106,7 +109,8 @@ def write_tables(out: Path, rows: list[dict], cases, axes: list[str]) -> list[Pa
             data = col.to_numpy(dtype=float)
         else:
             data = col.astype(str).to_numpy(object)
-        unit = UNITS.get(c[:-4] if c.endswith(("_min", "_max")) else c, "")
+        base = c.removesuffix("_after_ramp")
+        unit = UNITS.get(base[:-4] if base.endswith(("_min", "_max")) else base, "")
         ds[c] = ("case", data, {"meaning": "swept axis"} if c in axes else {"units": unit})
     for k in LINE_STATS:
         arr = np.full((len(df), len(lines)), np.nan)

@@ -87,8 +87,9 @@ def assert_table_matches(out: Path, refs: dict[str, dict]) -> None:
             assert row[key] == s[key], (name, key)
             assert float(nc[key].sel(case=name)) == s[key]
         for m in MOTION_EXTREMES:
-            assert row[f"{m}_min"] == s["motions"][m]["min"], (name, m)
-            assert row[f"{m}_max"] == s["motions"][m]["max"], (name, m)
+            for e in ("min", "max"):
+                assert row[f"{m}_{e}"] == s["motions"][m][e], (name, m)
+                assert row[f"{m}_{e}_after_ramp"] == s["motions_after_ramp"][m][e], (name, m)
         for line in nc["line"].values:
             for k in LINE_STATS:
                 value = float(nc[k].sel(case=name, line=line))
