@@ -3,18 +3,25 @@
 The ESSO OSAKA parametric hull (``moorcosim tables --hull default``): lambda/L 0.01-2.00 step
 0.01 (200 wavelengths) x 36 headings, method ``unified``; the numba kernels are compiled (or
 loaded from the cache) before the timing by a one-frequency warm-up. Prints the machine, the
-time per frequency at a few wavelengths and, last line, ``tables_s=<seconds>``.
+time per frequency at a few wavelengths and, last line, ``tables_s=<seconds>``. BLAS runs
+single-threaded (set OPENBLAS_NUM_THREADS to override).
 Usage: ``python benchmarks/tables.py [--coarse] [--hull SPEC] [--out FILE]``.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
+# one core, as a case runs on one core: multi-threaded BLAS on these small matrices only
+# spin-waits when the machine's two cores are shared (measured 214 s instead of about 80 s)
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
+
+import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from line_step import machine  # noqa: E402

@@ -155,9 +155,9 @@ def validate_section(points: object, key: str, source: str = "") -> np.ndarray:
     """Check one half section and return it as an (n, 2) float array.
 
     Rules: at least two points; y >= 0 and z <= 0; the first point on the centreline (y = 0,
-    the keel) and the last on the waterline (z = 0), otherwise the section is open; no other point
-    on the centreline below the waterline... (the section would split into two bodies) and no
-    self-intersection of the polyline (with its mirror image this would make an invalid contour).
+    the keel) and the last on the waterline (z = 0), otherwise the section is open; no other
+    point on the centreline between them (the section would split into two bodies with its
+    mirror image) and no self-intersection of the contour (the closing waterline included).
     """
     try:
         p = np.asarray(points, dtype=float)
