@@ -8,7 +8,8 @@ on two, each into a fresh results folder. The wall time is the whole ``run_sweep
 cluster start, the cases, the table, index and shutdown (per-case plots off: they are the
 same work either way). A warm-up sweep on two workers first extracts the FMUs into both
 workers' folders and loads numba's cache, so that both timed runs start warm. Each worker
-count runs ``--repeat`` times, interleaved; the best wall counts (the machine is shared). Until
+count runs ``--repeat`` times, interleaved; the best wall counts (the machine is shared: the
+output says how many CPU seconds other processes took during each run). Until
 the hydrodynamic tables exist the cases run without waves (said in the output).
 Last line: ``sweep_speedup=<wall with 1 worker / wall with 2>``.
 
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import sys
 import tempfile
 import time
@@ -42,18 +44,35 @@ def has_tables(path: str) -> bool:
     return bool(case.vessel.table_file) or load_vessel(case.vessel.file).table_file is not None
 
 
+def busy_seconds() -> float:
+    """CPU seconds the whole machine has been busy (all processes, from /proc/stat)."""
+    with open("/proc/stat") as f:
+        fields = [int(x) for x in f.readline().split()[1:]]
+    idle = fields[3] + fields[4]  # idle, iowait
+    return (sum(fields[:8]) - idle) / os.sysconf("SC_CLK_TCK")
+
+
+def own_seconds() -> float:
+    """CPU seconds of this process and its finished children (the cluster's workers)."""
+    s, c = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return s.ru_utime + s.ru_stime + c.ru_utime + c.ru_stime
+
+
 def timed(sweep_file: Path, overrides: dict, mode: str, out: Path, workers: int
-          ) -> tuple[float, float]:
-    """(wall of the sweep, mean wall of its cases' own runs)."""
+          ) -> tuple[float, float, float]:
+    """(wall of the sweep, mean wall of its cases' own runs, CPU seconds other processes took
+    meanwhile)."""
     sweep = load_sweep(sweep_file, overrides, mode)
+    busy, own = busy_seconds(), own_seconds()
     start = time.perf_counter()
     result = run_sweep(sweep, out, workers=workers, progress=False, plots=False)
     wall = time.perf_counter() - start
+    others = (busy_seconds() - busy) - (own_seconds() - own)
     if result.failed or len(result.ran) != len(sweep.cases):
         raise SystemExit(f"{workers} worker(s): {len(result.ran)} ran, failed: "
                          + "; ".join(f"{r['case']}: {r['message']}" for r in result.rows
                                      if r["status"] != "completed"))
-    return wall, sum(r["wall_time_s"] for r in result.rows) / len(result.rows)
+    return wall, sum(r["wall_time_s"] for r in result.rows) / len(result.rows), others
 
 
 def main() -> None:
@@ -87,14 +106,14 @@ def main() -> None:
         for k in range(args.repeat):  # interleaved, so that both see the same neighbours
             for n in (1, 2):
                 runs[n].append(timed(sweep_file, overrides, args.mode, tmp / f"w{n}-{k}", n))
-                print(f"  run {k + 1}, {n} worker(s): {runs[n][-1][0]:.1f} s", flush=True)
+                wall, _, others = runs[n][-1]
+                print(f"  run {k + 1}, {n} worker(s): {wall:.1f} s; other processes used "
+                      f"{others:.0f} CPU s meanwhile", flush=True)
     walls = {n: min(r) for n, r in runs.items()}
-    for n, (wall, case_wall) in walls.items():
+    for n, (wall, case_wall, others) in walls.items():
         print(f"{n} worker{'s' if n > 1 else ''}: {wall:.1f} s wall for 8 cases (best of "
-              f"{args.repeat}); a case's own run {case_wall:.2f} s on average")
-    load = os.getloadavg()
-    print(f"load average at the end (1, 5, 15 min): {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} "
-          "(above the worker count: other processes shared the cores)")
+              f"{args.repeat}); a case's own run {case_wall:.2f} s on average; other processes "
+              f"{others:.0f} CPU s")
     print(f"sweep_speedup={walls[1][0] / walls[2][0]:.2f}")
 
 

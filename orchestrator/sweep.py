@@ -69,6 +69,11 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
+def _cost(sc: SweepCase) -> int:
+    """A case's relative run time: steps times units (the vessel and each line)."""
+    return sc.case.simulation.n_steps * (1 + len(sc.case.lines))
+
+
 def complete_record(folder: Path, sc: SweepCase, plots: bool) -> dict | None:
     """The record of an earlier, complete run of the same case in ``folder``, else None."""
     try:
@@ -154,7 +159,7 @@ def _client(workers: int | None, scheduler: str | None):
     with _no_sigint(), dask.config.set(WORKER_CONFIG):
         cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
                                processes=True, host="127.0.0.1", dashboard_address=None,
-                               silence_logs=logging.ERROR)
+                               silence_logs=logging.CRITICAL)
     return Client(cluster), cluster
 
 
@@ -230,11 +235,11 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int | None = None,
         if not scheduler:
             _drop_fmu_paths()  # for the cluster's life: its worker processes inherit sys.path
         client, cluster = _client(workers, scheduler)
-        for sc in todo:
+        # the longest first (they reach the scheduler in this order): fewer idle workers at the end
+        for sc in sorted(todo, key=_cost, reverse=True):
             task = CaseTask(sc.name, str((out / sc.name).resolve()), sc.data, sc.hash,
                             sweep.mode, plots, str(fmu_cache) if fmu_cache else None)
-            cost = sc.case.simulation.n_steps * (1 + len(sc.case.lines))
-            fut = client.submit(run_case_task, task, pure=False, priority=cost,
+            fut = client.submit(run_case_task, task, pure=False, priority=_cost(sc),
                                 key=f"moorcosim-case-{sc.name}-{os.urandom(4).hex()}")
             futures[fut] = sc.name
         from distributed import wait
