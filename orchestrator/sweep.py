@@ -309,6 +309,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress line")
 
 
+def _terminate(signum, frame):
+    raise KeyboardInterrupt
+
+
 def run(args: argparse.Namespace) -> int:
     try:
         overrides = dict(parse_assignment(s) for s in args.set)
@@ -329,9 +333,13 @@ def run(args: argparse.Namespace) -> int:
                   f"{sc.case.simulation.duration:8.0f} s {len(sc.case.lines):2d} lines")
         print(f"{len(sweep.cases)} cases, mode {sweep.mode}, results in {out}")
         return 0
-    result = run_sweep(sweep, out, workers=args.workers, scheduler=args.scheduler,
-                       progress=not args.quiet, fmu_cache=args.fmu_cache, rerun=args.rerun,
-                       plots=plots)
+    previous = signal.signal(signal.SIGTERM, _terminate)  # `kill` stops it as Ctrl-C does
+    try:
+        result = run_sweep(sweep, out, workers=args.workers, scheduler=args.scheduler,
+                           progress=not args.quiet, fmu_cache=args.fmu_cache,
+                           rerun=args.rerun, plots=plots)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     print(f"{len(result.ran)} cases run, {len(result.skipped)} skipped (complete), "
           f"{len(result.failed)} failed, {len(result.completed)}/{len(result.rows)} complete, "
           f"{_clock(result.wall_time_s)} wall")
