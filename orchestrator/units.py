@@ -14,6 +14,7 @@ from typing import Protocol
 
 import numpy as np
 
+from moorcosim.errors import MoorcosimError
 from moorcosim.mooring import MooringLine
 from moorcosim.vessel.model import Vessel
 
@@ -120,7 +121,10 @@ class DirectLine:
         force[:] = self.model.force
 
     def advance(self, t, dt):
-        self._out[:] = self.model.step(t, dt, self._pos, self._vel)
+        try:
+            self._out[:] = self.model.step(t, dt, self._pos, self._vel)
+        except MoorcosimError as exc:
+            raise MoorcosimError(f"{self.name}: {exc}") from exc
 
     def record(self, out):
         m = self.model

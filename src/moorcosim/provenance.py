@@ -13,7 +13,7 @@ from pathlib import Path
 
 from . import __version__
 
-_SUFFIXES = (".py", ".toml", ".json")
+_SUFFIXES = (".py", ".toml", ".json", ".nc")
 _cache: dict[Path, str] = {}
 
 

@@ -224,8 +224,13 @@ class MooringLine:
         what = ("mooring line Newton iteration" if status == K.STATUS_NO_CONVERGENCE
                 else "mooring line (non-finite value)")
         failed_at = self._fstate[K.FS_TIME] + self.dt_internal
-        raise ConvergenceError(what, failed_at, float(self._fstate[K.FS_RESIDUAL]),
-                               f"element {e + 1} (segment {seg}, {s_mid:.1f} m from the anchor)",
+        strain = self._T / self.mesh.elem[:, 1]
+        k = int(np.argmax(strain))
+        where = (f"element {e + 1} (segment {seg}, {s_mid:.1f} m from the anchor); largest "
+                 f"tension {self._T[k] / 1e6:.3g} MN, a strain of {100 * strain[k]:.3g} percent")
+        if strain[k] > 0.05:
+            where += " (the line is overstretched: it would have broken long before)"
+        raise ConvergenceError(what, failed_at, float(self._fstate[K.FS_RESIDUAL]), where,
                                int(self._istate[extra + K.IS_LAST_ITER]))
 
     # ------------------------------------------------------------------------------ state
