@@ -199,8 +199,8 @@ def plot_sweep(out: Path, rows: list[dict], cases) -> list[Path]:
             mean = np.array([r.get(f"{ln}_mean_tension", np.nan) for r in grows], float) / 1e3
             if np.all(np.isnan(mx)):
                 continue
-            ax.plot(x, mx, "o", color=colors[ln], ms=5, label=f"{ln} max")
-            ax.plot(x, mean, "o", color=colors[ln], ms=5, mfc="none", label=f"{ln} mean")
+            ax.plot(x, mx, "o", color=colors[ln], ms=5)
+            ax.plot(x, mean, "o", color=colors[ln], ms=5, mfc="none")
         failed = [i for i, r in enumerate(grows) if r["status"] != "completed"]
         for i in failed:
             ax.axvspan(i - 0.5, i + 0.5, color="0.85", zorder=0)
@@ -209,16 +209,15 @@ def plot_sweep(out: Path, rows: list[dict], cases) -> list[Path]:
         ax.set_xlim(-0.6, len(grows) - 0.4)
         ax.set_ylabel(f"{g}\ntension (kN)")
         ax.grid(alpha=0.3)
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    for ax in axes[1:, 0]:
-        for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
-            if lab not in labels:
-                handles.append(h)
-                labels.append(lab)
-    if handles:
-        fig.legend(handles, labels, loc="upper right", ncol=min(6, len(labels)), fontsize=7)
-    axes[0, 0].set_title("maximum (filled) and mean (open) fairlead tension per case and line; "
-                         "grey: not completed", loc="left", fontsize=9)
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], ls="", marker="o", color=colors[ln], label=ln) for ln in lines]
+    handles += [Line2D([], [], ls="", marker="o", color="k", label="maximum"),
+                Line2D([], [], ls="", marker="o", color="k", mfc="none", label="mean")]
+    axes[0, 0].legend(handles=handles, loc="lower left", bbox_to_anchor=(0.0, 1.0),
+                      ncol=len(handles), fontsize=8, frameon=False)
+    fig.suptitle("maximum (filled) and mean (open) fairlead tension per case and line "
+                 "(grey: not completed)", fontsize=10)
     paths.append(_save(fig, plots / "max_tension.png"))
 
     n = len(groups)
