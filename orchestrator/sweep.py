@@ -21,6 +21,7 @@ import json
 import logging
 import os
 import signal
+import subprocess
 import sys
 import threading
 import time
@@ -137,6 +138,27 @@ def _no_sigint():
             signal.signal(signal.SIGINT, previous)
 
 
+def build_fmus(cache: Path | None = None) -> Path:
+    """Build the FMUs of the current source into ``cache/<key>/`` unless they are there, in a
+    fresh interpreter: a process that has run FMUs imports pythonfmu from an FMU's bundled
+    copy (put first on sys.path), which has no binaries, and an FMU built there is broken."""
+    from moorcosim_fmus import build
+
+    from .fmu_units import default_cache, fmu_key
+
+    cache = Path(cache or default_cache())
+    folder = cache / fmu_key()
+    if not all((folder / f"{m}.fmu").is_file() for m in build.ADAPTERS):
+        code = ("import sys, pathlib; from moorcosim_orchestrator.fmu_units import prepare_fmus;"
+                " prepare_fmus(pathlib.Path(sys.argv[1]))")
+        proc = subprocess.run([sys.executable, "-c", code, str(cache)], capture_output=True,
+                              text=True)
+        if proc.returncode:
+            raise MoorcosimError(f"building the FMUs into {cache} failed: "
+                                 f"{proc.stderr.strip()[-2000:]}")
+    return folder
+
+
 def _drop_fmu_paths() -> None:
     """Remove the FMU resources folders that pythonfmu puts on sys.path when FMUs run in this
     process: a worker process started now inherits sys.path and would import the bundled
@@ -224,9 +246,7 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int | None = None,
         write(final=True)
         return result
     if sweep.mode == "fmu":  # build once here; each worker copies and extracts them once
-        from .fmu_units import prepare_fmus
-
-        prepare_fmus(Path(fmu_cache) if fmu_cache else None)
+        build_fmus(Path(fmu_cache) if fmu_cache else None)
     client = cluster = None
     futures: dict = {}
     failed = 0

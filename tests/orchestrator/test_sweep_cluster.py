@@ -31,7 +31,7 @@ from small_cases import write_case
 from moorcosim.cases import load_case
 from moorcosim_orchestrator import run as run_cmd
 from moorcosim_orchestrator.run import run_case
-from moorcosim_orchestrator.sweep import run_sweep
+from moorcosim_orchestrator.sweep import build_fmus, run_sweep
 from moorcosim_orchestrator.sweep_file import load_sweep
 from moorcosim_orchestrator.sweep_table import LINE_STATS, MOTION_EXTREMES
 
@@ -64,6 +64,7 @@ def fmu_sweep(tmp_path_factory):
     sweep.write_text('name = "four"\nmode = "fmu"\ncases = ["cases/*.toml"]\n')
     cache = folder / "fmu-cache"
     os.environ["MOORCOSIM_FMU_CACHE"] = str(cache)  # this module's own FMU folders
+    build_fmus(cache)  # not in this process: it may have run FMUs already (see build_fmus)
     refs = {}
     for name in FMU_CASES:
         out = folder / "runs" / name
@@ -104,9 +105,11 @@ def assert_table_matches(out: Path, refs: dict[str, dict]) -> None:
 
 
 def test_local_cluster_sweep_equals_separate_runs(fmu_sweep, tmp_path):
-    folder, sweep_path, refs, cache = fmu_sweep
+    folder, sweep_path, refs, _ = fmu_sweep
     out = tmp_path / "out"
-    result = run_sweep(load_sweep(sweep_path), out, workers=2, progress=False)
+    # a new FMU cache: the sweep builds the FMUs although this process has run FMUs (above)
+    cache = tmp_path / "fmu-cache"
+    result = run_sweep(load_sweep(sweep_path), out, workers=2, progress=False, fmu_cache=cache)
     assert sorted(result.ran) == sorted(FMU_CASES) and not result.skipped
     assert not result.failed and not result.interrupted
     assert_table_matches(out, refs)
