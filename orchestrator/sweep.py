@@ -317,6 +317,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", help="results folder (default results/<sweep name>)")
     p.add_argument("--mode", choices=MODES, help="override the sweep file's mode")
     p.add_argument("--duration", type=float, help="override every case's simulated time, s")
+    p.add_argument("--ramp", type=float, help="override every case's ramp time of the loads, s "
+                                              "(for short runs: the thesis ramps over 5500 s)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a case key in every case (dotted, e.g. "
                         "environment.ramp_time=200); repeatable")
@@ -338,6 +340,8 @@ def run(args: argparse.Namespace) -> int:
         overrides = dict(parse_assignment(s) for s in args.set)
         if args.duration is not None:
             overrides["simulation.duration"] = args.duration
+        if args.ramp is not None:
+            overrides["environment.ramp_time"] = args.ramp
         if args.workers is not None and args.workers < 1:
             raise MoorcosimError(f"--workers = {args.workers}: must be >= 1")
         sweep = load_sweep(args.sweep, overrides, args.mode)

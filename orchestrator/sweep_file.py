@@ -29,9 +29,9 @@ Schema (TOML; paths relative to the sweep file; docs in README "Many cases: swee
 A case key is a top-level key of the case file (name, description, source, vessel,
 environment, simulation, lines) followed by its keys; nested TOML tables
 (``[set.environment]``) and quoted dotted keys (``"environment.wave_dir_deg"``) are the same.
-Precedence: the case file, then ``[set]``, then the axes, then the command line's
-``--set``/``--duration``. Every case is validated as ``moorcosim run`` would read it; errors
-name the sweep file, the case and the key.
+Precedence: the case file, then ``[set]``, then the axes, then the command line's ``--set``,
+``--duration`` and ``--ramp``. Every case is validated as ``moorcosim run`` would read it;
+errors name the sweep file, the case and the key.
 """
 
 from __future__ import annotations

@@ -178,3 +178,20 @@ def test_bad_sweep_files_name_the_key(tmp_path, text, key, words):
         load_sweep(sweep_file(tmp_path, text))
     msg = str(err.value)
     assert key in msg and words in msg and "sweep.toml" in msg, msg
+
+
+def test_command_line_lists_the_cases_and_rejects_bad_files(tmp_path, capsys):
+    from moorcosim.cli import main
+
+    write_case(tmp_path, name="base", duration=20.0)
+    p = sweep_file(tmp_path, 'base = "base.toml"\n[axes]\n"environment.wind_speed" = [1.0, 2.0]')
+    out = tmp_path / "out"
+    assert main(["sweep", str(p), "--dry-run", "--duration", "5", "--ramp", "2",
+                 "--set", "simulation.coupling=jacobi", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "base-1" in text and "base-2" in text and "to run" in text and "5 s" in text
+    assert "2 cases, mode fmu" in text and not out.exists()  # a dry run writes nothing
+    bad = sweep_file(tmp_path, 'base = "base.toml"\n[axes]\n"environment.wind" = [1.0]', "b.toml")
+    assert main(["sweep", str(bad), "--dry-run"]) == 2
+    assert "environment.wind" in capsys.readouterr().err
+    assert main(["sweep", str(p), "--dry-run", "--set", "novalue"]) == 2
