@@ -157,7 +157,7 @@ def dask_cluster(tmp_path):
     logs = []
 
     def start(args: list[str], name: str) -> subprocess.Popen:
-        log = open(tmp_path / f"{name}.log", "w")  # noqa: SIM115 (closed below)
+        log = open(tmp_path / f"{name}.log", "w")  # closed at the end
         logs.append(log)
         p = subprocess.Popen([str(BIN / "dask"), *args], stdout=log, stderr=subprocess.STDOUT,
                              start_new_session=True, env={**os.environ})
