@@ -113,9 +113,17 @@ def _rewrite_zip(fmu: Path, name: str, data: bytes) -> None:
 
 def build_fmu(model: str, out_dir: Path) -> Path:
     """Build ``out_dir/<model>.fmu`` from its adapter; returns the path."""
+    import pythonfmu
     from pythonfmu.builder import FmuBuilder
 
     from moorcosim.provenance import BUNDLE_FILE, bundle_record
+
+    binaries = Path(pythonfmu.__file__).parent / "resources" / "binaries"
+    if not any(binaries.rglob("*.so")) and not any(binaries.rglob("*.dll")):
+        raise RuntimeError(
+            f"pythonfmu imported from {Path(pythonfmu.__file__).parent} has no FMU binaries: "
+            "this process has run Python FMUs, whose bundled pythonfmu copy is now the one "
+            "imported. Build in a fresh interpreter (python -m moorcosim_fmus.build).")
 
     adapter = HERE / ADAPTERS[model]
     out_dir = Path(out_dir)

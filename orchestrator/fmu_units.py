@@ -16,6 +16,8 @@ import json
 import logging
 import os
 import shutil
+import subprocess
+import sys
 import tempfile
 from ctypes import byref
 from dataclasses import dataclass
@@ -86,7 +88,13 @@ def prepare_fmus(cache: Path | None = None, log: logging.Logger | None = None
         fmu = folder / f"{model}.fmu"
         if not fmu.is_file():
             with tempfile.TemporaryDirectory(dir=folder) as tmp:  # atomic: build, then rename
-                built = build.build_fmu(model, Path(tmp))
+                # in a fresh interpreter: a process that has run Python FMUs imports their
+                # bundled pythonfmu copy, which has no binaries
+                proc = subprocess.run([sys.executable, "-m", "moorcosim_fmus.build", "--out",
+                                       tmp, model], capture_output=True, text=True)
+                built = Path(tmp) / f"{model}.fmu"
+                if proc.returncode != 0 or not built.is_file():
+                    raise FmuError(f"building {model}.fmu failed: {proc.stderr.strip()}")
                 os.replace(built, fmu)
             if log:
                 log.info("built %s", fmu)
