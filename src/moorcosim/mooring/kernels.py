@@ -553,21 +553,24 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, fstate, W3, W1, 
     total_it = 0
     res = 0.0
     worst = 0
-    for _redo in range(int(params[PA_MAX_REDO]) + 1):
-        for i in range(nn):
-            for k in range(3):
-                HIST[i, k] = 2.5 * R0[i, k] - 2.0 * R1[i, k] + 0.5 * R2[i, k]
-                RN[i, k] = 3.0 * R0[i, k] - 3.0 * R1[i, k] + R2[i, k]
-            if istate[i] == 1:
-                RN[i, 2] = zbed
+    # first estimate: quadratic extrapolation of the positions, the last step's tensions
+    for i in range(nn):
         for k in range(3):
-            RN[nn - 1, k] = pf[k]
-        for e in range(ne):
-            Tt[e] = T[e]
-        vsurf = params[PA_CURRENT_SPEED] * ramp_factor(t_new, params[PA_RAMP_TIME])
-        if vsurf != 0.0:
-            for i in range(nn):
-                CUR[i] = power_law_speed(R0[i, 2], params[PA_DEPTH], vsurf)
+            HIST[i, k] = 2.5 * R0[i, k] - 2.0 * R1[i, k] + 0.5 * R2[i, k]
+            RN[i, k] = 3.0 * R0[i, k] - 3.0 * R1[i, k] + R2[i, k]
+        if istate[i] == 1:
+            RN[i, 2] = zbed
+    for k in range(3):
+        RN[nn - 1, k] = pf[k]
+    for e in range(ne):
+        Tt[e] = T[e]
+    vsurf = params[PA_CURRENT_SPEED] * ramp_factor(t_new, params[PA_RAMP_TIME])
+    if vsurf != 0.0:
+        for i in range(nn):
+            CUR[i] = power_law_speed(R0[i, 2], params[PA_DEPTH], vsurf)
+    for _redo in range(int(params[PA_MAX_REDO]) + 1):
+        # a re-solve after an active-set change starts from the last iterate (RN = P, the
+        # tensions of the last pass, slack ones zero): it is close, Newton needs few passes
         n_eval = 0
         while True:
             _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, istate,
@@ -599,15 +602,23 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, fstate, W3, W1, 
                 # lands: from now on only its horizontal motion is free; its history is left
                 # as it is (snapping it to the seabed would jolt the stiff elements)
                 istate[i] = 1
+                RN[i, 2] = zbed
                 changed = True
         if not allow_comp:
             for e in range(ne):
                 if slack[e] == 0 and Tt[e] < 0.0:
                     slack[e] = 1
-                    changed = True
+                    laid = (e == 0 or istate[e] == 1) and istate[e + 1] == 1
+                    if not laid:
+                        Tt[e] = 0.0
+                        changed = True
+                    # an element lying on the seabed goes slack from the next step, without a
+                    # re-solve: its one-step compression is held by the seabed friction, and
+                    # laid chain pushed along the seabed would otherwise flip slack/taut and
+                    # re-solve at most steps (docs/mooring.md, "Slack elements")
         if not changed:
             for e in range(ne):
-                T[e] = Tt[e]
+                T[e] = max(Tt[e], 0.0) if slack[e] == 1 else Tt[e]
             return STATUS_OK, total_it, res, worst
     return STATUS_NO_CONVERGENCE, total_it, res, worst
 

@@ -103,7 +103,7 @@ class Pretension:
 @dataclass(frozen=True)
 class Solver:
     tolerance: float = 1e-9  # relative length residual of every element constraint (eq. 3.39)
-    position_tolerance: float = 1e-6  # m, fixed point on the geometry-dependent coefficients
+    position_tolerance: float = 1e-4  # m, fixed point on the geometry-dependent coefficients
     max_iterations: int = 60  # Newton iterations per time step, all passes together
     allow_compression: bool = False  # True: elements may carry compression (thesis rods)
 
@@ -315,7 +315,7 @@ def line_from_dict(data: dict, *, source: str = "<dict>",
     so = r.table(data, "solver", _SOLVER_KEYS, required=False) or {}
     solver = Solver(tolerance=r.number(so, "tolerance", "solver", default=1e-9, positive=True),
                     position_tolerance=r.number(so, "position_tolerance", "solver",
-                                                default=1e-6, positive=True),
+                                                default=1e-4, positive=True),
                     max_iterations=r.integer(so, "max_iterations", "solver", default=60,
                                              minimum=2),
                     allow_compression=r.boolean(so, "allow_compression", "solver", False))
