@@ -163,7 +163,7 @@ def test_outputs_after_initialisation_hold_the_initial_state(fmu_path, unzipped)
     assert fmu.output("fairlead2_z") == pytest.approx(3.0, abs=1e-12)
     assert fmu.output("fairlead1_vx") == pytest.approx(0.1, abs=1e-15)
     log = " ".join(m for _, m in fmu.messages)
-    assert "ESSO OSAKA: 2 fairleads" in log and "no hydrodynamic table" in log
+    assert "ESSO OSAKA: 2 fairleads" in log and "table at lambda/L" in log  # shipped tables
     assert not fmu.errors()
     fmu.close()
 
@@ -280,9 +280,17 @@ def test_too_many_fairleads(fmu_path, unzipped):
     fmu.close()
 
 
+def _vessel_text_without_table() -> str:
+    from moorcosim.vessel.definition import default_vessel_path
+
+    lines = default_vessel_path().read_text().splitlines()
+    return "\n".join(ln for ln in lines if not ln.startswith("table_file")) + "\n"
+
+
 def test_waves_without_a_table(fmu_path, unzipped):
     fmu = FmuVessel(fmu_path, unzipped, "no-table")
-    fmu.initialize(reals={"wave_height": 2.0})
+    fmu.initialize(reals={"wave_height": 2.0},
+                   strings={"vessel_file": _vessel_text_without_table()})
     _failed(fmu, "table_file", "need a hydrodynamic table file")
     fmu.close()
 
