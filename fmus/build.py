@@ -18,7 +18,9 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import os
 import shutil
+import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
@@ -102,17 +104,45 @@ def complete_model_description(xml_text: bytes, units: dict[str, str],
     return ET.tostring(root, encoding="UTF-8", xml_declaration=True)
 
 
-def _rewrite_zip(fmu: Path, name: str, data: bytes) -> None:
+def _rewrite_zip(fmu: Path, replace: dict[str, bytes]) -> None:
+    """Rewrite the FMU archive with some members' contents replaced."""
     tmp = fmu.with_suffix(".tmp")
     with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as dst:
         for item in src.infolist():
-            content = data if item.filename == name else src.read(item.filename)
-            dst.writestr(item, content)
+            dst.writestr(item, replace.get(item.filename, src.read(item.filename)))
     tmp.replace(fmu)
 
 
-def build_fmu(model: str, out_dir: Path) -> Path:
+RUNTIMES = ("moorcosim", "pythonfmu")
+"""The FMU's binary: our lean C bridge (fmus/c/pyfmi2.c, the default on Linux) or
+pythonfmu 0.7.0's own export library (docs/fmus.md, "Runtime")."""
+
+
+def compile_runtime(model: str, out_dir: Path) -> Path:
+    """Compile fmus/c/pyfmi2.c into ``out_dir/<model>.so`` (needs a C compiler and the Python
+    headers; the library does not link libpython, like pythonfmu's)."""
+    import sysconfig
+
+    import fmpy
+
+    source = HERE / "c" / "pyfmi2.c"
+    so = Path(out_dir) / f"{model}.so"
+    cc = os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc"
+    cmd = [*cc.split(), "-O2", "-fPIC", "-shared", "-Wall", "-o", str(so), str(source),
+           f"-I{sysconfig.get_paths()['include']}",
+           f"-I{Path(fmpy.__file__).parent / 'c-code'}"]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0 or not so.is_file():
+        raise RuntimeError(f"compiling the FMU runtime failed ({' '.join(cmd)}):\n"
+                           f"{proc.stderr.strip()}\nInstall a C compiler, or build with "
+                           "--runtime pythonfmu")
+    return so
+
+
+def build_fmu(model: str, out_dir: Path, runtime: str = "moorcosim") -> Path:
     """Build ``out_dir/<model>.fmu`` from its adapter; returns the path."""
+    if runtime not in RUNTIMES:
+        raise ValueError(f"runtime = {runtime!r}: must be one of {', '.join(RUNTIMES)}")
     import pythonfmu
     from pythonfmu.builder import FmuBuilder
 
@@ -142,17 +172,26 @@ def build_fmu(model: str, out_dir: Path) -> Path:
     units = _load_adapter_module(adapter).UNITS
     with zipfile.ZipFile(fmu) as z:
         xml_text = z.read("modelDescription.xml")
-    _rewrite_zip(fmu, "modelDescription.xml", complete_model_description(xml_text, units))
+    replace = {"modelDescription.xml": complete_model_description(xml_text, units)}
+    if runtime == "moorcosim" and sys.platform.startswith("linux"):
+        with tempfile.TemporaryDirectory() as tmp:
+            so = compile_runtime(model, Path(tmp))
+            replace[f"binaries/linux64/{model}.so"] = so.read_bytes()
+    _rewrite_zip(fmu, replace)
     return fmu
 
 
-def build_fmus(out_dir: Path, models: list[str] | None = None) -> list[Path]:
-    return [build_fmu(m, out_dir) for m in (models or list(ADAPTERS))]
+def build_fmus(out_dir: Path, models: list[str] | None = None, runtime: str = "moorcosim"
+               ) -> list[Path]:
+    return [build_fmu(m, out_dir, runtime) for m in (models or list(ADAPTERS))]
 
 
 # ----------------------------------------------------------------------------------- CLI
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default="build/fmus", help="output folder (default build/fmus)")
+    p.add_argument("--runtime", choices=RUNTIMES, default="moorcosim",
+                   help="the FMUs' binary: moorcosim (our lean C bridge, default on Linux) or "
+                        "pythonfmu (pythonfmu 0.7.0's own; no fmi2Error, fatal on exceptions)")
     p.add_argument("models", nargs="*", metavar="MODEL",
                    help=f"which FMUs (default all: {', '.join(ADAPTERS)})")
 
@@ -163,7 +202,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"unknown FMU {', '.join(unknown)}: choose from {', '.join(ADAPTERS)}",
               file=sys.stderr)
         return 2
-    for path in build_fmus(Path(args.out), args.models or None):
+    for path in build_fmus(Path(args.out), args.models or None, args.runtime):
         print(path)
     return 0
 

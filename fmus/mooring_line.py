@@ -136,6 +136,9 @@ class MooringLine(Fmi2Slave):
         # fast paths for what a master does every step: all inputs at once, outputs at once
         by_name = {v.name: v.value_reference for v in self.vars.values()}
         self._input_vrs = [by_name[n] for n in INPUTS]
+        self._input_vr_bytes = np.array(self._input_vrs, dtype=np.uint32).tobytes()
+        self._in_bytes = memoryview(self._in).cast("B")
+        self._buffer_spans = {}  # value-reference bytes -> byte span of consecutive outputs
         self._output_vrs = {}  # tuple of value references -> indices into the outputs
 
     # ------------------------------------------------------------------ variable access
@@ -179,6 +182,32 @@ class MooringLine(Fmi2Slave):
         where = np.array(idx)
         return lambda: self._out.take(where).tolist()
 
+    # -- the buffer interface of the moorcosim runtime (fmus/c/pyfmi2.c): memoryviews of bytes
+    # over the master's arrays; False means fmi2Error
+    def set_real_buffer(self, vrs, values) -> bool:
+        if vrs == self._input_vr_bytes:
+            if math.isfinite(sum(values.cast("d"))):
+                self._in_bytes[:] = values
+                return True
+        failure = self._failure
+        self.set_real(list(vrs.cast("I")), list(values.cast("d")))
+        return self._failure == failure
+
+    def get_real_buffer(self, vrs, out) -> bool:
+        key = vrs.tobytes()
+        span = self._buffer_spans.get(key)
+        if span is None:
+            idx = [self._output_getters.get(vr) for vr in vrs.cast("I")]
+            if None not in idx and idx == list(range(idx[0], idx[0] + len(idx))):
+                span = self._buffer_spans[key] = (8 * idx[0], 8 * (idx[0] + len(idx)))
+        if span is not None:
+            out[:] = memoryview(self._out).cast("B")[span[0]:span[1]]
+            return True
+        dst = out.cast("d")
+        for i, v in enumerate(self.get_real(list(vrs.cast("I")))):
+            dst[i] = v
+        return True
+
     def set_real(self, vrs, values):
         if vrs == self._input_vrs:
             # a non-finite sum (nan, inf, overflow) falls through to the per-value check
@@ -207,10 +236,12 @@ class MooringLine(Fmi2Slave):
                      f"({self._line.anchor_position[0]:.2f}, "
                      f"{self._line.anchor_position[1]:.2f}) m, static fairlead tension "
                      f"{self._line.tension_fairlead:.1f} N", Fmi2Status.ok)
+            return True
         except MoorcosimError as exc:
             self._error(f"cannot set up the line: {exc}")
         except Exception as exc:  # never let an exception reach pythonfmu (it would be fatal)
             self._error(f"cannot set up the line (internal error): {exc!r}")
+        return False  # fmi2Error with the moorcosim runtime (pythonfmu's ignores it)
 
     def do_step(self, current_time, step_size):
         if self._failure:

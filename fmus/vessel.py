@@ -195,6 +195,8 @@ class Vessel(Fmi2Slave):
         self._Fflat = self._F.reshape(-1)  # view
         self._Fused = self._F[:0]
         self._out = np.zeros(N_OUT)  # every output (see OUTPUTS)
+        self._out_bytes = memoryview(self._out).cast("B")
+        self._buffer_plans = {}  # value-reference bytes -> byte span or index array
         self._out_fairleads = self._out[O_FAIRLEADS:O_LOADS].reshape(MAX_FAIRLEADS, 6)
         self._failure = ""
         self._start_time = 0.0
@@ -237,6 +239,8 @@ class Vessel(Fmi2Slave):
         # fast paths for what a master does every step: all inputs at once, outputs at once
         by_name = {v.name: v.value_reference for v in self.vars.values()}
         self._input_vrs = [by_name[n] for n in INPUTS]
+        self._input_vr_bytes = np.array(self._input_vrs, dtype=np.uint32).tobytes()
+        self._F_bytes = memoryview(self._Fflat).cast("B")
         self._output_vrs = {}  # tuple of value references -> function returning them
 
     # ------------------------------------------------------------------ variable access
@@ -301,6 +305,38 @@ class Vessel(Fmi2Slave):
         where = np.array(idx)
         return lambda: out.take(where).tolist()
 
+    # -- the buffer interface of the moorcosim runtime (fmus/c/pyfmi2.c): memoryviews of bytes
+    # over the master's arrays; False means fmi2Error
+    def set_real_buffer(self, vrs, values) -> bool:
+        n3 = self._n3
+        if len(vrs) == 4 * n3 and vrs == self._input_vr_bytes[:4 * n3]:  # the used forces
+            if math.isfinite(sum(values.cast("d"))):
+                self._F_bytes[:8 * n3] = values
+                return True
+        failure = self._failure
+        self.set_real(list(vrs.cast("I")), list(values.cast("d")))
+        return self._failure == failure
+
+    def get_real_buffer(self, vrs, out) -> bool:
+        key = vrs.tobytes()
+        plan = self._buffer_plans.get(key)
+        if plan is None:
+            idx = [self._out_index.get(vr) for vr in vrs.cast("I")]
+            if None in idx:
+                dst = out.cast("d")
+                for i, v in enumerate(self.get_real(list(vrs.cast("I")))):
+                    dst[i] = v
+                return True
+            if idx == list(range(idx[0], idx[0] + len(idx))):
+                plan = self._buffer_plans[key] = (8 * idx[0], 8 * (idx[0] + len(idx)))
+            else:
+                plan = self._buffer_plans[key] = np.array(idx)
+        if isinstance(plan, tuple):
+            out[:] = self._out_bytes[plan[0]:plan[1]]
+        else:
+            np.frombuffer(out, dtype=np.float64)[:] = self._out[plan]
+        return True
+
     def set_real(self, vrs, values):
         n3 = self._n3
         if len(vrs) == n3 and vrs == self._input_vrs[:n3]:  # the used fairleads' forces
@@ -328,12 +364,14 @@ class Vessel(Fmi2Slave):
         fairlead positions and velocities computed from it."""
         try:
             self._build()
+            return True
         except MoorcosimError as exc:
             self._vessel = None
             self._error(f"cannot set up the vessel: {exc}")
         except Exception as exc:  # never let an exception reach pythonfmu (it would be fatal)
             self._vessel = None
             self._error(f"cannot set up the vessel (internal error): {exc!r}")
+        return False  # fmi2Error with the moorcosim runtime (pythonfmu's ignores it)
 
     def _build(self) -> None:
         n = self._n_fairleads

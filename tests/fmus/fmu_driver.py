@@ -61,7 +61,11 @@ class FmuInstance:
         for name, value in (booleans or {}).items():
             self.fmu.setBoolean([self.vr[name]], [bool(value)])
         self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
+        try:
+            self.fmu.exitInitializationMode()
+        except Exception as exc:  # fmpy raises FMICallException on a non-OK status
+            status = getattr(exc, "status", None)
+            return STATUS[status] if status is not None else f"EXCEPTION {exc}"
         return "OK"
 
     def errors(self) -> list[str]:

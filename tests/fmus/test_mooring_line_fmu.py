@@ -61,7 +61,8 @@ def test_outputs_after_initialisation_are_the_statics(fmu_path, unzipped):
     """With no line file the FMU runs the shipped Table 5.1 line, from the fairlead inputs'
     values at initialisation; its outputs are then the static solution."""
     fmu = FmuLine(fmu_path, unzipped, "statics")
-    fmu.initialize(reals={"fairlead_x": 10.0, "fairlead_y": 5.0, "fairlead_z": -20.0})
+    assert fmu.initialize(reals={"fairlead_x": 10.0, "fairlead_y": 5.0,
+                                 "fairlead_z": -20.0}) == "OK"
     ml = MooringLine(load_line(str(line_path("table51")), fairlead=(10.0, 5.0, -20.0)))
     np.testing.assert_allclose(fmu.outputs(), direct_outputs(ml), rtol=1e-12)
     assert "static fairlead tension" in " ".join(m for _, m in fmu.messages)
@@ -145,7 +146,7 @@ def test_broken_line_file(fmu_path, unzipped, tmp_path):
     bad = tmp_path / "broken.toml"
     bad.write_text("depth = = 500\n[anchor\n")
     fmu = FmuLine(fmu_path, unzipped, "broken")
-    fmu.initialize(strings={"line_file": str(bad)})
+    assert fmu.initialize(strings={"line_file": str(bad)}) == "ERROR"
     _failed(fmu, "not valid TOML", "broken.toml")
     fmu.close()
 
@@ -153,7 +154,7 @@ def test_broken_line_file(fmu_path, unzipped, tmp_path):
 def test_negative_length(fmu_path, unzipped):
     text = line_path("table41_single").read_text().replace("length = 1595.0", "length = -5.0")
     fmu = FmuLine(fmu_path, unzipped, "negative")
-    fmu.initialize(strings={"line_file": text})
+    assert fmu.initialize(strings={"line_file": text}) == "ERROR"
     _failed(fmu, "segments[1].length", "-5.0", "> 0")
     fmu.close()
 
@@ -163,7 +164,8 @@ def test_unreachable_fairlead(fmu_path, unzipped):
         "[pretension]\nhorizontal = 23000.0\nbearing_deg = 180.0\n", "").replace(
         "fixed = true", "fixed = true\nx = -1500.0\ny = 0.0")
     fmu = FmuLine(fmu_path, unzipped, "unreachable")
-    fmu.initialize(strings={"line_file": text}, reals={"fairlead_x": 500.0})
+    assert fmu.initialize(strings={"line_file": text},
+                          reals={"fairlead_x": 500.0}) == "ERROR"
     _failed(fmu, "too short to reach the fairlead", "1595.000 m")
     fmu.close()
 
@@ -173,9 +175,10 @@ def test_nan_input(fmu_path, unzipped):
     fmu.initialize(strings={"line_file": TABLE41})
     before = fmu.outputs()
     status = fmu.step(0.0, DT, [float("nan"), 0.0, -22.05], [0.0, 0.0, 0.0])
-    assert status == "DISCARD"
+    assert status == "ERROR"  # refused at fmi2SetReal
     assert any("fairlead_x = nan" in m and "finite" in m for m in fmu.errors())
     np.testing.assert_array_equal(fmu.outputs(), before)  # finite, unchanged
+    assert fmu.step(0.0, DT, [0.0, 0.0, -22.05], [0.0, 0.0, 0.0]) == "DISCARD"  # and after
     fmu.close()
 
 
@@ -251,3 +254,21 @@ def test_libcosimpy_gives_the_fmpy_results(fmu_path, unzipped):
         assert ref.step(t, DT, p, v) == "OK"
         np.testing.assert_allclose(y, ref.outputs(), rtol=1e-9, atol=1e-9)
     ref.close()
+
+
+def test_the_adapter_also_runs_on_pythonfmus_own_runtime(tmp_path):
+    """Built with --runtime pythonfmu (pythonfmu 0.7.0's binary, as on Windows) the same adapter
+    gives the same outputs; its errors are only Discard there (docs/fmus.md, "Runtime")."""
+    path = build_fmu("MooringLine", tmp_path / "pf", runtime="pythonfmu")
+    fmu = FmuLine(path, Path(extract(str(path), unzipdir=str(tmp_path / "u"))), "pythonfmu")
+    assert fmu.initialize(strings={"line_file": TABLE41}) == "OK"
+    ml = MooringLine(load_line(TABLE41))
+    mot = circular(ml)
+    for k in range(300):
+        t = k * DT
+        p, v = mot.position(t), mot.velocity(t)
+        assert fmu.step(t, DT, p, v) == "OK"
+        ml.step(t, DT, p, v)
+    np.testing.assert_allclose(fmu.outputs(), direct_outputs(ml), rtol=1e-12)
+    assert fmu.step(3.0, DT, [float("nan"), 0.0, -22.05], [0.0, 0.0, 0.0]) == "DISCARD"
+    fmu.close()

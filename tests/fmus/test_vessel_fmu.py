@@ -112,10 +112,10 @@ def worst_relative(y: np.ndarray, ref: np.ndarray) -> float:
 
 def initialised(fmu_path, unzipped, table, name, **kw) -> FmuVessel:
     fmu = FmuVessel(fmu_path, unzipped, name)
-    fmu.initialize(strings={"table_file": table},
-                   integers={"n_fairleads": len(HULL_FAIRLEADS)},
-                   reals={**ENV, **INITIAL, **fairlead_parameters(HULL_FAIRLEADS)},
-                   booleans=OPTIONS, **kw)
+    assert fmu.initialize(strings={"table_file": table},
+                          integers={"n_fairleads": len(HULL_FAIRLEADS)},
+                          reals={**ENV, **INITIAL, **fairlead_parameters(HULL_FAIRLEADS)},
+                          booleans=OPTIONS, **kw) == "OK"
     return fmu
 
 
@@ -253,7 +253,7 @@ def test_broken_vessel_file(fmu_path, unzipped, tmp_path):
     bad = tmp_path / "broken.toml"
     bad.write_text("name = = 'x'\n[particulars\n")
     fmu = FmuVessel(fmu_path, unzipped, "broken")
-    fmu.initialize(strings={"vessel_file": str(bad)})
+    assert fmu.initialize(strings={"vessel_file": str(bad)}) == "ERROR"
     _failed(fmu, "cannot set up the vessel", "broken.toml", "not valid TOML")
     fmu.close()
 
@@ -261,21 +261,22 @@ def test_broken_vessel_file(fmu_path, unzipped, tmp_path):
 def test_vessel_file_with_a_bad_value(fmu_path, unzipped):
     text = default_vessel_path().read_text().replace("L_pp = 325.0", "L_pp = -325.0")
     fmu = FmuVessel(fmu_path, unzipped, "bad-value")
-    fmu.initialize(strings={"vessel_file": text})
+    assert fmu.initialize(strings={"vessel_file": text}) == "ERROR"
     _failed(fmu, "particulars.L_pp", "-325.0")
     fmu.close()
 
 
 def test_negative_wave_height(fmu_path, unzipped, table):
     fmu = FmuVessel(fmu_path, unzipped, "negative")
-    fmu.initialize(strings={"table_file": table}, reals={"wave_height": -1.0})
+    assert fmu.initialize(strings={"table_file": table},
+                          reals={"wave_height": -1.0}) == "ERROR"
     _failed(fmu, "wave_height = -1.0", ">= 0")
     fmu.close()
 
 
 def test_too_many_fairleads(fmu_path, unzipped):
     fmu = FmuVessel(fmu_path, unzipped, "thirteen")
-    fmu.initialize(integers={"n_fairleads": 13})
+    assert fmu.initialize(integers={"n_fairleads": 13}) == "ERROR"
     _failed(fmu, "n_fairleads = 13", "from 0 to 12")
     fmu.close()
 
@@ -289,22 +290,24 @@ def _vessel_text_without_table() -> str:
 
 def test_waves_without_a_table(fmu_path, unzipped):
     fmu = FmuVessel(fmu_path, unzipped, "no-table")
-    fmu.initialize(reals={"wave_height": 2.0},
-                   strings={"vessel_file": _vessel_text_without_table()})
+    assert fmu.initialize(reals={"wave_height": 2.0},
+                          strings={"vessel_file": _vessel_text_without_table()}) == "ERROR"
     _failed(fmu, "table_file", "need a hydrodynamic table file")
     fmu.close()
 
 
 def test_missing_table_file(fmu_path, unzipped, tmp_path):
     fmu = FmuVessel(fmu_path, unzipped, "missing-table")
-    fmu.initialize(strings={"table_file": str(tmp_path / "nowhere.nc")})
+    assert fmu.initialize(strings={"table_file": str(tmp_path / "nowhere.nc")},
+                          ) == "ERROR"
     _failed(fmu, "cannot set up the vessel", "nowhere.nc")
     fmu.close()
 
 
 def test_non_finite_parameter(fmu_path, unzipped):
     fmu = FmuVessel(fmu_path, unzipped, "inf")
-    fmu.initialize(integers={"n_fairleads": 1}, reals={"fairlead1_yb": math.inf})
+    assert fmu.initialize(integers={"n_fairleads": 1},
+                          reals={"fairlead1_yb": math.inf}) == "ERROR"
     _failed(fmu, "fairlead1_yb = inf", "finite")
     fmu.close()
 
@@ -315,7 +318,7 @@ def test_nan_force_input(fmu_path, unzipped, table):
     before = fmu.outputs()
     f = force_history(DT)
     f[1, 0] = float("nan")
-    assert fmu.step(DT, DT, f) == "DISCARD"
+    assert fmu.step(DT, DT, f) == "ERROR"  # refused at fmi2SetReal
     assert any("fairlead2_Fx = nan" in m and "finite" in m for m in fmu.errors())
     np.testing.assert_array_equal(fmu.outputs(), before)  # finite, unchanged
     assert fmu.step(DT, DT, force_history(DT)) == "DISCARD"  # refuses from now on

@@ -1,0 +1,833 @@
+/*
+ * pyfmi2.c: the FMI 2.0 co-simulation functions of a Python FMU built with pythonfmu,
+ * as a lean replacement of pythonfmu 0.7.0's export library (docs/fmus.md, "Runtime").
+ *
+ * The slave is the same Python class (a pythonfmu.Fmi2Slave subclass named in
+ * resources/slavemodule.txt); only the bridge from C to Python differs:
+ *  - Reals cross as memoryviews over the caller's arrays when the slave offers
+ *    set_real_buffer(vrs, values) / get_real_buffer(vrs, out) (the moorcosim adapters do);
+ *    otherwise as Python lists through set_real / get_real, as pythonfmu does.
+ *  - A Python exception becomes fmi2Error with its message logged; the instance stays usable
+ *    (pythonfmu turns it into fmi2Fatal and destroys the instance, and the next call crashes).
+ *  - do_step, exit_initialization_mode and setup methods may return a bool (False: Discard for
+ *    do_step, Error otherwise) or an fmi2Status int; None means OK.
+ *  - Log messages go to the FMI logger with the format "%s" (never as a format themselves).
+ *  - The interpreter of the host is used when there is one (fmpy, libcosimpy); otherwise
+ *    Python is initialised on first instantiation.
+ *
+ * Only co-simulation. No directional derivatives, no state serialisation (Error).
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2Functions.h"
+
+typedef struct {
+    PyObject *slave;
+    PyObject *log_queue;             /* list of LogMsg (status, category, msg) */
+    PyObject *m_do_step;             /* bound methods, looked up once */
+    PyObject *m_set_real_buffer;     /* NULL if the slave has none */
+    PyObject *m_get_real_buffer;
+    PyObject *m_set_real;
+    PyObject *m_get_real;
+    PyObject *strings;               /* keeps the last getString results alive */
+    fmi2CallbackFunctions cb;
+    char *name;
+    double start_time;
+    int stop_defined;
+    double stop_time;
+} Component;
+
+/* ------------------------------------------------------------------ logging ------------- */
+
+static void log_c(Component *c, fmi2Status status, const char *category, const char *text)
+{
+    if (c && c->cb.logger)
+        c->cb.logger(c->cb.componentEnvironment, c->name, status, category, "%s", text);
+}
+
+static void flush_log(Component *c)
+{
+    if (!c->log_queue || !PyList_Check(c->log_queue) || PyList_GET_SIZE(c->log_queue) == 0)
+        return;
+    Py_ssize_t n = PyList_GET_SIZE(c->log_queue);
+    for (Py_ssize_t i = 0; i < n; i++) {
+        PyObject *m = PyList_GET_ITEM(c->log_queue, i);
+        PyObject *st = PyObject_GetAttrString(m, "status");
+        PyObject *cat = PyObject_GetAttrString(m, "category");
+        PyObject *msg = PyObject_GetAttrString(m, "msg");
+        long status = st ? PyLong_AsLong(st) : fmi2OK;
+        const char *category = (cat && PyUnicode_Check(cat)) ? PyUnicode_AsUTF8(cat) : "logAll";
+        const char *text = (msg && PyUnicode_Check(msg)) ? PyUnicode_AsUTF8(msg) : "";
+        if (PyErr_Occurred())
+            PyErr_Clear();
+        log_c(c, (fmi2Status)status, category ? category : "logAll", text ? text : "");
+        Py_XDECREF(st);
+        Py_XDECREF(cat);
+        Py_XDECREF(msg);
+    }
+    PyList_SetSlice(c->log_queue, 0, n, NULL);
+}
+
+/* Log the pending Python exception as an error and clear it; returns fmi2Error. */
+static fmi2Status py_error(Component *c, const char *what)
+{
+    PyObject *type, *value, *tb;
+    PyErr_Fetch(&type, &value, &tb);
+    PyErr_NormalizeException(&type, &value, &tb);
+    char buffer[4096];
+    const char *text = "unknown error";
+    PyObject *s = value ? PyObject_Str(value) : NULL;
+    if (s && PyUnicode_Check(s))
+        text = PyUnicode_AsUTF8(s);
+    const char *tname = (type && PyType_Check(type)) ? ((PyTypeObject *)type)->tp_name : "?";
+    snprintf(buffer, sizeof buffer, "%s: Python %s: %s", what, tname, text ? text : "");
+    Py_XDECREF(s);
+    Py_XDECREF(type);
+    Py_XDECREF(value);
+    Py_XDECREF(tb);
+    PyErr_Clear();
+    if (c)
+        flush_log(c);
+    log_c(c, fmi2Error, "logStatusError", buffer);
+    return fmi2Error;
+}
+
+/* The status a slave method's result stands for. */
+static fmi2Status result_status(PyObject *r, fmi2Status when_false)
+{
+    if (r == Py_None)
+        return fmi2OK;
+    if (PyBool_Check(r))
+        return r == Py_True ? fmi2OK : when_false;
+    if (PyLong_Check(r)) {
+        long v = PyLong_AsLong(r);
+        return (v >= fmi2OK && v <= fmi2Pending) ? (fmi2Status)v : fmi2Error;
+    }
+    return fmi2OK;
+}
+
+/* Call a method by name with a format, flush the log, map the result. */
+static fmi2Status call(Component *c, const char *method, fmi2Status when_false,
+                       const char *fmt, ...)
+{
+    if (!c || !c->slave)
+        return fmi2Error;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *fn = PyObject_GetAttrString(c->slave, method);
+    fmi2Status status;
+    if (!fn) {
+        status = py_error(c, method);
+        PyGILState_Release(g);
+        return status;
+    }
+    PyObject *args;
+    if (fmt && *fmt) {
+        va_list va;
+        va_start(va, fmt);
+        args = Py_VaBuildValue(fmt, va);
+        va_end(va);
+    } else {
+        args = PyTuple_New(0);
+    }
+    if (args && !PyTuple_Check(args)) {
+        PyObject *t = PyTuple_Pack(1, args);
+        Py_DECREF(args);
+        args = t;
+    }
+    PyObject *r = args ? PyObject_Call(fn, args, NULL) : NULL;
+    Py_XDECREF(args);
+    Py_DECREF(fn);
+    if (!r) {
+        status = py_error(c, method);
+    } else {
+        status = result_status(r, when_false);
+        Py_DECREF(r);
+        flush_log(c);
+    }
+    PyGILState_Release(g);
+    return status;
+}
+
+/* ------------------------------------------------------------------ instantiation ------- */
+
+static char *path_from_uri(const char *uri)
+{
+    const char *p = uri;
+    if (strncmp(p, "file://", 7) == 0) {
+        p += 7;
+        if (strncmp(p, "localhost/", 10) == 0)
+            p += 9;
+    } else if (strncmp(p, "file:", 5) == 0) {
+        p += 5;
+    }
+    size_t n = strlen(p);
+    char *out = (char *)malloc(n + 1);
+    size_t j = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (p[i] == '%' && i + 2 < n) {
+            char hex[3] = {p[i + 1], p[i + 2], 0};
+            out[j++] = (char)strtol(hex, NULL, 16);
+            i += 2;
+        } else {
+            out[j++] = p[i];
+        }
+    }
+    while (j > 1 && out[j - 1] == '/')
+        j--;
+    out[j] = 0;
+    return out;
+}
+
+static PyObject *find_slave_class(PyObject *module)
+{
+    PyObject *base_mod = PyImport_ImportModule("pythonfmu.fmi2slave");
+    if (!base_mod)
+        return NULL;
+    PyObject *base = PyObject_GetAttrString(base_mod, "Fmi2Slave");
+    Py_DECREF(base_mod);
+    if (!base)
+        return NULL;
+    PyObject *dict = PyModule_GetDict(module); /* borrowed */
+    PyObject *modname = PyObject_GetAttrString(module, "__name__");
+    PyObject *key, *val, *found = NULL;
+    Py_ssize_t pos = 0;
+    while (PyDict_Next(dict, &pos, &key, &val)) {
+        if (!PyType_Check(val) || val == base)
+            continue;
+        if (PyObject_IsSubclass(val, base) != 1)
+            continue;
+        PyObject *m = PyObject_GetAttrString(val, "__module__");
+        int same = m && modname && PyObject_RichCompareBool(m, modname, Py_EQ) == 1;
+        Py_XDECREF(m);
+        if (same) {
+            found = val;
+            Py_INCREF(found);
+            break;
+        }
+    }
+    Py_XDECREF(modname);
+    Py_DECREF(base);
+    if (!found && !PyErr_Occurred())
+        PyErr_SetString(PyExc_RuntimeError, "no Fmi2Slave subclass in the slave module");
+    return found;
+}
+
+static PyObject *optional_method(PyObject *obj, const char *name)
+{
+    PyObject *m = PyObject_GetAttrString(obj, name);
+    if (!m)
+        PyErr_Clear();
+    return m;
+}
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation,
+                              const fmi2CallbackFunctions *functions, fmi2Boolean visible,
+                              fmi2Boolean loggingOn)
+{
+    (void)fmuGUID;
+    (void)loggingOn;
+    Component *c = (Component *)calloc(1, sizeof(Component));
+    if (!c)
+        return NULL;
+    c->cb = *functions;
+    c->name = strdup(instanceName ? instanceName : "instance");
+    if (fmuType != fmi2CoSimulation) {
+        log_c(c, fmi2Error, "logStatusError", "only co-simulation is supported");
+        free(c->name);
+        free(c);
+        return NULL;
+    }
+    if (!Py_IsInitialized()) { /* a C master: run our own interpreter, GIL released */
+        Py_InitializeEx(0);
+        PyEval_SaveThread();
+    }
+    PyGILState_STATE g = PyGILState_Ensure();
+    char *resources = path_from_uri(fmuResourceLocation ? fmuResourceLocation : "");
+    PyObject *module = NULL, *cls = NULL, *kwargs = NULL, *args = NULL;
+    int ok = 0;
+    /* sys.path: the resources folder first, once */
+    PyObject *sys_path = PySys_GetObject("path"); /* borrowed */
+    PyObject *res = PyUnicode_FromString(resources);
+    if (sys_path && res) {
+        int present = PySequence_Contains(sys_path, res);
+        if (present == 0)
+            PyList_Insert(sys_path, 0, res);
+    }
+    /* the slave module's name */
+    char modname[512] = {0};
+    char path[4096];
+    snprintf(path, sizeof path, "%s/slavemodule.txt", resources);
+    FILE *f = fopen(path, "r");
+    if (f) {
+        if (fgets(modname, sizeof modname, f)) {
+            size_t n = strlen(modname);
+            while (n && (modname[n - 1] == '\n' || modname[n - 1] == '\r' || modname[n - 1] == ' '))
+                modname[--n] = 0;
+        }
+        fclose(f);
+    }
+    if (!modname[0]) {
+        char msg[4200];
+        snprintf(msg, sizeof msg, "cannot read %s", path);
+        log_c(c, fmi2Error, "logStatusError", msg);
+        goto done;
+    }
+    module = PyImport_ImportModule(modname);
+    if (!module) {
+        py_error(c, "importing the slave module");
+        goto done;
+    }
+    cls = find_slave_class(module);
+    if (!cls) {
+        py_error(c, "finding the slave class");
+        goto done;
+    }
+    kwargs = Py_BuildValue("{s:s,s:s,s:O}", "instance_name", c->name, "resources", resources,
+                           "visible", visible ? Py_True : Py_False);
+    args = PyTuple_New(0);
+    c->slave = PyObject_Call(cls, args, kwargs);
+    if (!c->slave) {
+        py_error(c, "instantiating the slave");
+        goto done;
+    }
+    c->log_queue = PyObject_CallMethod(c->slave, "_get_log_queue", NULL);
+    if (!c->log_queue)
+        PyErr_Clear();
+    flush_log(c);
+    c->m_do_step = PyObject_GetAttrString(c->slave, "do_step");
+    c->m_set_real = PyObject_GetAttrString(c->slave, "set_real");
+    c->m_get_real = PyObject_GetAttrString(c->slave, "get_real");
+    if (!c->m_do_step || !c->m_set_real || !c->m_get_real) {
+        py_error(c, "the slave's methods");
+        goto done;
+    }
+    c->m_set_real_buffer = optional_method(c->slave, "set_real_buffer");
+    c->m_get_real_buffer = optional_method(c->slave, "get_real_buffer");
+    ok = 1;
+done:
+    Py_XDECREF(res);
+    Py_XDECREF(module);
+    Py_XDECREF(cls);
+    Py_XDECREF(kwargs);
+    Py_XDECREF(args);
+    free(resources);
+    if (!ok) {
+        Py_CLEAR(c->slave);
+        Py_CLEAR(c->log_queue);
+        Py_CLEAR(c->m_do_step);
+        Py_CLEAR(c->m_set_real);
+        Py_CLEAR(c->m_get_real);
+        Py_CLEAR(c->m_set_real_buffer);
+        Py_CLEAR(c->m_get_real_buffer);
+        PyGILState_Release(g);
+        free(c->name);
+        free(c);
+        return NULL;
+    }
+    PyGILState_Release(g);
+    return (fmi2Component)c;
+}
+
+void fmi2FreeInstance(fmi2Component comp)
+{
+    Component *c = (Component *)comp;
+    if (!c)
+        return;
+    PyGILState_STATE g = PyGILState_Ensure();
+    Py_CLEAR(c->slave);
+    Py_CLEAR(c->log_queue);
+    Py_CLEAR(c->m_do_step);
+    Py_CLEAR(c->m_set_real);
+    Py_CLEAR(c->m_get_real);
+    Py_CLEAR(c->m_set_real_buffer);
+    Py_CLEAR(c->m_get_real_buffer);
+    Py_CLEAR(c->strings);
+    PyGILState_Release(g);
+    free(c->name);
+    free(c);
+}
+
+/* ------------------------------------------------------------------ life cycle ---------- */
+
+const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+const char *fmi2GetVersion(void) { return fmi2Version; }
+
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t n,
+                               const fmi2String categories[])
+{
+    (void)c;
+    (void)loggingOn;
+    (void)n;
+    (void)categories;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetupExperiment(fmi2Component comp, fmi2Boolean toleranceDefined,
+                               fmi2Real tolerance, fmi2Real startTime,
+                               fmi2Boolean stopTimeDefined, fmi2Real stopTime)
+{
+    Component *c = (Component *)comp;
+    if (!c)
+        return fmi2Error;
+    (void)toleranceDefined;
+    (void)tolerance;
+    c->start_time = startTime;
+    c->stop_defined = stopTimeDefined;
+    c->stop_time = stopTime;
+    return call(c, "setup_experiment", fmi2Error, "(d)", startTime);  /* as pythonfmu */
+}
+
+fmi2Status fmi2EnterInitializationMode(fmi2Component c)
+{
+    return call((Component *)c, "enter_initialization_mode", fmi2Error, NULL);
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component c)
+{
+    return call((Component *)c, "exit_initialization_mode", fmi2Error, NULL);
+}
+
+fmi2Status fmi2Terminate(fmi2Component c)
+{
+    return call((Component *)c, "terminate", fmi2Error, NULL);
+}
+
+fmi2Status fmi2Reset(fmi2Component c)
+{
+    log_c((Component *)c, fmi2Error, "logStatusError", "fmi2Reset is not supported: "
+          "instantiate again");
+    return fmi2Error;
+}
+
+/* ------------------------------------------------------------------ values -------------- */
+
+static PyObject *vr_list(const fmi2ValueReference vr[], size_t n)
+{
+    PyObject *l = PyList_New((Py_ssize_t)n);
+    for (size_t i = 0; l && i < n; i++)
+        PyList_SET_ITEM(l, (Py_ssize_t)i, PyLong_FromUnsignedLong(vr[i]));
+    return l;
+}
+
+fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr,
+                       const fmi2Real value[])
+{
+    Component *c = (Component *)comp;
+    if (!c || !c->slave)
+        return fmi2Error;
+    if (nvr == 0)
+        return fmi2OK;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *r;
+    if (c->m_set_real_buffer) {
+        PyObject *mv = PyMemoryView_FromMemory((char *)vr, nvr * sizeof(fmi2ValueReference),
+                                               PyBUF_READ);
+        PyObject *mx = PyMemoryView_FromMemory((char *)value, nvr * sizeof(fmi2Real),
+                                               PyBUF_READ);
+        r = PyObject_CallFunctionObjArgs(c->m_set_real_buffer, mv, mx, NULL);
+        Py_XDECREF(mv);
+        Py_XDECREF(mx);
+    } else {
+        PyObject *vrs = vr_list(vr, nvr);
+        PyObject *vals = PyList_New((Py_ssize_t)nvr);
+        for (size_t i = 0; vals && i < nvr; i++)
+            PyList_SET_ITEM(vals, (Py_ssize_t)i, PyFloat_FromDouble(value[i]));
+        r = PyObject_CallFunctionObjArgs(c->m_set_real, vrs, vals, NULL);
+        Py_XDECREF(vrs);
+        Py_XDECREF(vals);
+    }
+    fmi2Status status = r ? result_status(r, fmi2Error) : py_error(c, "setReal");
+    Py_XDECREF(r);
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr,
+                       fmi2Real value[])
+{
+    Component *c = (Component *)comp;
+    if (!c || !c->slave)
+        return fmi2Error;
+    if (nvr == 0)
+        return fmi2OK;
+    PyGILState_STATE g = PyGILState_Ensure();
+    fmi2Status status = fmi2OK;
+    if (c->m_get_real_buffer) {
+        PyObject *mv = PyMemoryView_FromMemory((char *)vr, nvr * sizeof(fmi2ValueReference),
+                                               PyBUF_READ);
+        PyObject *mx = PyMemoryView_FromMemory((char *)value, nvr * sizeof(fmi2Real),
+                                               PyBUF_WRITE);
+        PyObject *r = PyObject_CallFunctionObjArgs(c->m_get_real_buffer, mv, mx, NULL);
+        Py_XDECREF(mv);
+        Py_XDECREF(mx);
+        status = r ? result_status(r, fmi2Error) : py_error(c, "getReal");
+        Py_XDECREF(r);
+    } else {
+        PyObject *vrs = vr_list(vr, nvr);
+        PyObject *r = PyObject_CallFunctionObjArgs(c->m_get_real, vrs, NULL);
+        Py_XDECREF(vrs);
+        if (!r) {
+            status = py_error(c, "getReal");
+        } else {
+            PyObject *seq = PySequence_Fast(r, "get_real must return a sequence");
+            if (!seq || (size_t)PySequence_Fast_GET_SIZE(seq) != nvr) {
+                if (!seq)
+                    status = py_error(c, "getReal");
+                else {
+                    log_c(c, fmi2Error, "logStatusError", "getReal: wrong number of values");
+                    status = fmi2Error;
+                }
+            } else {
+                for (size_t i = 0; i < nvr; i++)
+                    value[i] = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(seq, (Py_ssize_t)i));
+                if (PyErr_Occurred())
+                    status = py_error(c, "getReal");
+            }
+            Py_XDECREF(seq);
+            Py_DECREF(r);
+        }
+    }
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+/* Integers and Booleans as lists through the pythonfmu methods. */
+static fmi2Status set_ints(Component *c, const char *method, const fmi2ValueReference vr[],
+                           size_t nvr, const fmi2Integer value[], int as_bool)
+{
+    if (!c || !c->slave)
+        return fmi2Error;
+    if (nvr == 0)
+        return fmi2OK;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *vrs = vr_list(vr, nvr);
+    PyObject *vals = PyList_New((Py_ssize_t)nvr);
+    for (size_t i = 0; vals && i < nvr; i++)
+        PyList_SET_ITEM(vals, (Py_ssize_t)i,
+                        as_bool ? PyBool_FromLong(value[i]) : PyLong_FromLong(value[i]));
+    PyObject *r = PyObject_CallMethod(c->slave, method, "OO", vrs, vals);
+    Py_XDECREF(vrs);
+    Py_XDECREF(vals);
+    fmi2Status status = r ? result_status(r, fmi2Error) : py_error(c, method);
+    Py_XDECREF(r);
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+static fmi2Status get_ints(Component *c, const char *method, const fmi2ValueReference vr[],
+                           size_t nvr, fmi2Integer value[], int as_bool)
+{
+    if (!c || !c->slave)
+        return fmi2Error;
+    if (nvr == 0)
+        return fmi2OK;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *vrs = vr_list(vr, nvr);
+    PyObject *r = PyObject_CallMethod(c->slave, method, "O", vrs);
+    Py_XDECREF(vrs);
+    fmi2Status status = fmi2OK;
+    if (!r) {
+        status = py_error(c, method);
+    } else {
+        PyObject *seq = PySequence_Fast(r, "a sequence is expected");
+        if (!seq || (size_t)PySequence_Fast_GET_SIZE(seq) != nvr) {
+            status = seq ? fmi2Error : py_error(c, method);
+        } else {
+            for (size_t i = 0; i < nvr; i++) {
+                PyObject *o = PySequence_Fast_GET_ITEM(seq, (Py_ssize_t)i);
+                value[i] = as_bool ? PyObject_IsTrue(o) : (fmi2Integer)PyLong_AsLong(o);
+            }
+            if (PyErr_Occurred())
+                status = py_error(c, method);
+        }
+        Py_XDECREF(seq);
+        Py_DECREF(r);
+    }
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          const fmi2Integer value[])
+{
+    return set_ints((Component *)c, "set_integer", vr, nvr, value, 0);
+}
+
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          fmi2Integer value[])
+{
+    return get_ints((Component *)c, "get_integer", vr, nvr, value, 0);
+}
+
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          const fmi2Boolean value[])
+{
+    return set_ints((Component *)c, "set_boolean", vr, nvr, (const fmi2Integer *)value, 1);
+}
+
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          fmi2Boolean value[])
+{
+    return get_ints((Component *)c, "get_boolean", vr, nvr, (fmi2Integer *)value, 1);
+}
+
+fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr,
+                         const fmi2String value[])
+{
+    Component *c = (Component *)comp;
+    if (!c || !c->slave)
+        return fmi2Error;
+    if (nvr == 0)
+        return fmi2OK;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *vrs = vr_list(vr, nvr);
+    PyObject *vals = PyList_New((Py_ssize_t)nvr);
+    for (size_t i = 0; vals && i < nvr; i++) {
+        PyObject *s = PyUnicode_DecodeUTF8(value[i] ? value[i] : "",
+                                           (Py_ssize_t)strlen(value[i] ? value[i] : ""),
+                                           "replace");
+        PyList_SET_ITEM(vals, (Py_ssize_t)i, s);
+    }
+    PyObject *r = PyObject_CallMethod(c->slave, "set_string", "OO", vrs, vals);
+    Py_XDECREF(vrs);
+    Py_XDECREF(vals);
+    fmi2Status status = r ? result_status(r, fmi2Error) : py_error(c, "setString");
+    Py_XDECREF(r);
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+fmi2Status fmi2GetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr,
+                         fmi2String value[])
+{
+    Component *c = (Component *)comp;
+    if (!c || !c->slave)
+        return fmi2Error;
+    if (nvr == 0)
+        return fmi2OK;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *vrs = vr_list(vr, nvr);
+    PyObject *r = PyObject_CallMethod(c->slave, "get_string", "O", vrs);
+    Py_XDECREF(vrs);
+    fmi2Status status = fmi2OK;
+    if (!r) {
+        status = py_error(c, "getString");
+    } else {
+        /* keep the encoded strings alive until the next getString */
+        PyObject *keep = PyList_New(0);
+        PyObject *seq = PySequence_Fast(r, "a sequence is expected");
+        if (!seq || (size_t)PySequence_Fast_GET_SIZE(seq) != nvr) {
+            status = seq ? fmi2Error : py_error(c, "getString");
+        } else {
+            for (size_t i = 0; i < nvr; i++) {
+                PyObject *b = PyUnicode_AsUTF8String(PySequence_Fast_GET_ITEM(seq,
+                                                                                (Py_ssize_t)i));
+                if (!b) {
+                    status = py_error(c, "getString");
+                    break;
+                }
+                PyList_Append(keep, b);
+                value[i] = PyBytes_AS_STRING(b);
+                Py_DECREF(b);
+            }
+        }
+        Py_XDECREF(seq);
+        Py_DECREF(r);
+        Py_XSETREF(c->strings, keep);
+    }
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+/* ------------------------------------------------------------------ stepping ------------ */
+
+fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h,
+                      fmi2Boolean noSetFMUStatePriorToCurrentPoint)
+{
+    (void)noSetFMUStatePriorToCurrentPoint;
+    Component *c = (Component *)comp;
+    if (!c || !c->slave)
+        return fmi2Error;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *pt = PyFloat_FromDouble(t), *ph = PyFloat_FromDouble(h);
+    PyObject *r = PyObject_CallFunctionObjArgs(c->m_do_step, pt, ph, NULL);
+    Py_XDECREF(pt);
+    Py_XDECREF(ph);
+    fmi2Status status = r ? result_status(r, fmi2Discard) : py_error(c, "doStep");
+    Py_XDECREF(r);
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+fmi2Status fmi2CancelStep(fmi2Component c)
+{
+    log_c((Component *)c, fmi2Error, "logStatusError", "fmi2CancelStep is not supported");
+    return fmi2Error;
+}
+
+/* ------------------------------------------------------------------ state --------------- */
+
+fmi2Status fmi2GetFMUstate(fmi2Component comp, fmi2FMUstate *state)
+{
+    Component *c = (Component *)comp;
+    if (!c || !c->slave || !state)
+        return fmi2Error;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *s = PyObject_CallMethod(c->slave, "_get_fmu_state", NULL);
+    fmi2Status status = fmi2OK;
+    if (!s) {
+        status = py_error(c, "getFMUstate");
+    } else {
+        PyObject *old = (PyObject *)*state; /* FMI allows a state to be overwritten */
+        *state = (fmi2FMUstate)s;
+        Py_XDECREF(old);
+    }
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component comp, fmi2FMUstate state)
+{
+    Component *c = (Component *)comp;
+    if (!c || !c->slave || !state)
+        return fmi2Error;
+    PyGILState_STATE g = PyGILState_Ensure();
+    PyObject *r = PyObject_CallMethod(c->slave, "_set_fmu_state", "O", (PyObject *)state);
+    fmi2Status status = r ? result_status(r, fmi2Error) : py_error(c, "setFMUstate");
+    Py_XDECREF(r);
+    flush_log(c);
+    PyGILState_Release(g);
+    return status;
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component comp, fmi2FMUstate *state)
+{
+    (void)comp;
+    if (!state || !*state)
+        return fmi2OK;
+    PyGILState_STATE g = PyGILState_Ensure();
+    Py_DECREF((PyObject *)*state);
+    *state = NULL;
+    PyGILState_Release(g);
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *size)
+{
+    (void)s;
+    (void)size;
+    log_c((Component *)c, fmi2Error, "logStatusError", "state serialisation is not supported");
+    return fmi2Error;
+}
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t n)
+{
+    (void)s;
+    (void)b;
+    (void)n;
+    log_c((Component *)c, fmi2Error, "logStatusError", "state serialisation is not supported");
+    return fmi2Error;
+}
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte b[], size_t n,
+                                   fmi2FMUstate *s)
+{
+    (void)b;
+    (void)n;
+    (void)s;
+    log_c((Component *)c, fmi2Error, "logStatusError", "state serialisation is not supported");
+    return fmi2Error;
+}
+
+/* ------------------------------------------------------------------ not provided -------- */
+
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[],
+                                        size_t nu, const fmi2ValueReference z[], size_t nz,
+                                        const fmi2Real dv[], fmi2Real dz[])
+{
+    (void)u;
+    (void)nu;
+    (void)z;
+    (void)nz;
+    (void)dv;
+    (void)dz;
+    log_c((Component *)c, fmi2Error, "logStatusError", "no directional derivatives");
+    return fmi2Error;
+}
+
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[],
+                                       size_t n, const fmi2Integer order[],
+                                       const fmi2Real value[])
+{
+    (void)vr;
+    (void)n;
+    (void)order;
+    (void)value;
+    log_c((Component *)c, fmi2Error, "logStatusError", "no input derivatives");
+    return fmi2Error;
+}
+
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[],
+                                        size_t n, const fmi2Integer order[], fmi2Real value[])
+{
+    (void)vr;
+    (void)n;
+    (void)order;
+    (void)value;
+    log_c((Component *)c, fmi2Error, "logStatusError", "no output derivatives");
+    return fmi2Error;
+}
+
+fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
+{
+    (void)c;
+    (void)s;
+    (void)value;
+    return fmi2Discard;
+}
+
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
+{
+    (void)c;
+    (void)s;
+    (void)value;
+    return fmi2Discard;
+}
+
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
+{
+    (void)c;
+    (void)s;
+    (void)value;
+    return fmi2Discard;
+}
+
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
+{
+    (void)c;
+    (void)s;
+    (void)value;
+    return fmi2Discard;
+}
+
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
+{
+    (void)c;
+    (void)s;
+    (void)value;
+    return fmi2Discard;
+}
