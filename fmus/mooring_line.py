@@ -90,6 +90,7 @@ class MooringLine(Fmi2Slave):
         fx, fy, fz = DEFAULT_LINE.fairlead
         self._line: Line | None = None
         self._out = np.zeros(K.N_OUT)  # before initialisation
+        self._out_bytes = memoryview(self._out).cast("B")
         self._failure = ""
         self._start_time = 0.0
         self._in = np.array([fx, fy, fz, 0.0, 0.0, 0.0])  # the six inputs
@@ -201,7 +202,7 @@ class MooringLine(Fmi2Slave):
             if None not in idx and idx == list(range(idx[0], idx[0] + len(idx))):
                 span = self._buffer_spans[key] = (8 * idx[0], 8 * (idx[0] + len(idx)))
         if span is not None:
-            out[:] = memoryview(self._out).cast("B")[span[0]:span[1]]
+            out[:] = self._out_bytes[span[0]:span[1]]
             return True
         dst = out.cast("d")
         for i, v in enumerate(self.get_real(list(vrs.cast("I")))):
@@ -232,6 +233,7 @@ class MooringLine(Fmi2Slave):
                               ramp_time=self.ramp_time, planar=self.planar,
                               start_time=self._start_time)
             self._out = self._line.outputs
+            self._out_bytes = memoryview(self._out).cast("B")
             self.log(f"{line.name or 'line'}: {line.n_elements} elements, anchor at "
                      f"({self._line.anchor_position[0]:.2f}, "
                      f"{self._line.anchor_position[1]:.2f}) m, static fairlead tension "

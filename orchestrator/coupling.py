@@ -17,6 +17,7 @@ its rows once (an FMU unit's ctypes buffers alias them), so a step copies nothin
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from .units import LineUnit, VesselUnit
 
@@ -49,18 +50,21 @@ class CouplingLoop:
         """One communication step t -> t + dt."""
         t = self.step_index * self.dt
         dt = self.dt
-        pos0 = self.pos
         pos1, vel1 = self.vessel.step(t, dt)
-        inputs = self.line_inputs
-        inputs[:, :3] = pos0
-        if self.jacobi:
-            inputs[:, 3:] = self.vel
-            self.vel[:] = vel1
-        else:
-            vin = inputs[:, 3:]
-            np.subtract(pos1, pos0, out=vin)
-            vin /= dt
+        _line_inputs(self.line_inputs, self.pos, self.vel, pos1, vel1, dt, self.jacobi)
         for ln in self.lines:
             ln.advance(t, dt)
-        pos0[:] = pos1
         self.step_index += 1
+
+
+@njit(cache=True)
+def _line_inputs(inputs, pos, vel, pos1, vel1, dt, jacobi):
+    """Lines' inputs for the step from the vessel's fairleads at t (pos, vel) and t + dt
+    (pos1, vel1): position at t; velocity v(t) (Jacobi) or (x(t + dt) - x(t)) / dt
+    (Gauss-Seidel). Then pos, vel <- the values at t + dt."""
+    for i in range(inputs.shape[0]):
+        for k in range(3):
+            inputs[i, k] = pos[i, k]
+            inputs[i, 3 + k] = vel[i, k] if jacobi else (pos1[i, k] - pos[i, k]) / dt
+            pos[i, k] = pos1[i, k]
+            vel[i, k] = vel1[i, k]
