@@ -26,6 +26,8 @@ from moorcosim.mooring import kernels as K
 from moorcosim.mooring import load_line
 from moorcosim.mooring.line import default_line_path
 from moorcosim.provenance import check_bundle
+from moorcosim.shipped import bundled_package
+from moorcosim.value_regions import regions
 
 DEFAULT_LINE = load_line(default_line_path())
 
@@ -137,6 +139,7 @@ class MooringLine(Fmi2Slave):
         # fast paths for what a master does every step: all inputs at once, outputs at once
         by_name = {v.name: v.value_reference for v in self.vars.values()}
         self._input_vrs = [by_name[n] for n in INPUTS]
+        self._input_index = {vr: k for k, vr in enumerate(self._input_vrs)}
         self._input_vr_bytes = np.array(self._input_vrs, dtype=np.uint32).tobytes()
         self._in_bytes = memoryview(self._in).cast("B")
         self._buffer_spans = {}  # value-reference bytes -> byte span of consecutive outputs
@@ -183,6 +186,14 @@ class MooringLine(Fmi2Slave):
         where = np.array(idx)
         return lambda: self._out.take(where).tolist()
 
+    def real_regions(self):
+        """The fast path of the moorcosim runtime (docs/fmus.md): the inputs, which it writes
+        when finite, and the outputs, which it reads. The arrays stay the same until the next
+        call other than do_step and the Real accessors (the line's outputs replace the
+        placeholder at initialisation, and the runtime asks again then)."""
+        return ([(vr, a, True) for vr, a in regions(self._input_index, self._in)]
+                + [(vr, a, False) for vr, a in regions(self._output_getters, self._out)])
+
     # -- the buffer interface of the moorcosim runtime (fmus/c/pyfmi2.c): memoryviews of bytes
     # over the master's arrays; False means fmi2Error
     def set_real_buffer(self, vrs, values) -> bool:
@@ -226,7 +237,7 @@ class MooringLine(Fmi2Slave):
     def exit_initialization_mode(self):
         """Build the line at the fairlead inputs' values: the outputs hold its statics."""
         try:
-            source = self.line_file.strip() or default_line_path()
+            source = self.line_file.strip() or default_line_path(bundled_package(self.resources))
             line = load_line(source, fairlead=tuple(self._pos))
             self._line = Line(line, dt_internal=self.dt_internal,
                               current_speed=self.current_speed, current_dir=self.current_dir,

@@ -27,6 +27,8 @@ from pythonfmu.enums import Fmi2Status
 
 from moorcosim.errors import MoorcosimError
 from moorcosim.provenance import check_bundle
+from moorcosim.shipped import bundled_package
+from moorcosim.value_regions import regions
 from moorcosim.vessel import (
     LOAD_NAMES,
     STATE_NAMES,
@@ -239,6 +241,7 @@ class Vessel(Fmi2Slave):
         # fast paths for what a master does every step: all inputs at once, outputs at once
         by_name = {v.name: v.value_reference for v in self.vars.values()}
         self._input_vrs = [by_name[n] for n in INPUTS]
+        self._input_index = {vr: j for j, vr in enumerate(self._input_vrs)}
         self._input_vr_bytes = np.array(self._input_vrs, dtype=np.uint32).tobytes()
         self._F_bytes = memoryview(self._Fflat).cast("B")
         self._output_vrs = {}  # tuple of value references -> function returning them
@@ -304,6 +307,12 @@ class Vessel(Fmi2Slave):
             return lambda: out[a:b].tolist()
         where = np.array(idx)
         return lambda: out.take(where).tolist()
+
+    def real_regions(self):
+        """The fast path of the moorcosim runtime (docs/fmus.md): the force inputs, which it
+        writes when finite, and every output, which it reads. These arrays never change."""
+        return ([(vr, a, True) for vr, a in regions(self._input_index, self._Fflat)]
+                + [(vr, a, False) for vr, a in regions(self._out_index, self._out)])
 
     # -- the buffer interface of the moorcosim runtime (fmus/c/pyfmi2.c): memoryviews of bytes
     # over the master's arrays; False means fmi2Error
@@ -386,7 +395,8 @@ class Vessel(Fmi2Slave):
             name = list(INPUTS)[bad[0]]
             raise _ParameterError(f"{name} = {self._Fflat[bad[0]]} (start value): must be a "
                                   "finite number (N)")
-        vd = load_vessel(self._str["vessel_file"].strip() or default_vessel_path())
+        vd = load_vessel(self._str["vessel_file"].strip()
+                         or default_vessel_path(bundled_package(self.resources)))
         p = self._par
         fairleads = [vd.fairlead_from_hull(p[f"fairlead{k}_xb"], p[f"fairlead{k}_yb"],
                                            p[f"fairlead{k}_zb"]) for k in range(1, n + 1)]

@@ -19,30 +19,20 @@ import shutil
 import subprocess
 import sys
 import tempfile
-from ctypes import byref
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import (
-    FMU2Slave,
-    calloc,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    free,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
 
 from moorcosim.errors import MoorcosimError
 from moorcosim.provenance import file_hash, source_hash
 
+from . import fmi_logging
+from .fmi_logging import STATUS
 from .setup import LineSetup, VesselSetup
 from .units import LINE_CHANNELS, LOADS, MOTIONS
-
-STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
 
 
 class FmuError(MoorcosimError):
@@ -123,26 +113,22 @@ class FmuInstance:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.last_error = ""
 
-        def logger(env, instance, status, category, message):
-            text = message.decode("utf-8", "replace")
+        def handler(status, category, text):
             level = (logging.INFO if status == 0 else logging.WARNING if status == 1
                      else logging.ERROR)
             self.log.log(level, "[%s %s] %s", self.name, STATUS[status], text)
             if status >= 2:
                 self.last_error = text
 
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(logger)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(cb))
-        self._keep = (cb, logger)
+        self._route = fmi_logging.register(name, handler)
+        cb = fmi_logging.callbacks()
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=str(loaded.unzipped),
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=name)
+                             instanceName=self._route)
         try:
             self.fmu.instantiate(callbacks=cb, loggingOn=True)
         except Exception as exc:
+            fmi_logging.unregister(self._route)
             raise FmuError(f"{name}: cannot instantiate {loaded.path.name}: "
                            f"{self.last_error or exc}") from exc
         self.component = self.fmu.component
@@ -189,6 +175,7 @@ class FmuInstance:
             self.fmu.terminate()
         finally:
             self.fmu.freeInstance()
+            fmi_logging.unregister(self._route)
 
 
 class FmuLine:

@@ -230,12 +230,15 @@ def default_group(name: str) -> str:
 
 
 # -------------------------------------------------------------------------- hashing
-_hashes: dict[tuple[str, float], str] = {}
+_hashes: dict[tuple[str, int, int], str] = {}
 
 
 def _content_hash(path: str) -> str:
+    """file_hash, remembered while the file keeps its modification time and size (the clock
+    may tick coarser than two quick edits: the size tells most of those apart)."""
     p = Path(path)
-    key = (str(p), p.stat().st_mtime)
+    st = p.stat()
+    key = (str(p), st.st_mtime_ns, st.st_size)
     if key not in _hashes:
         _hashes[key] = file_hash(p)
     return _hashes[key]

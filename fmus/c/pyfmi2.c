@@ -11,6 +11,13 @@
  *    (pythonfmu turns it into fmi2Fatal and destroys the instance, and the next call crashes).
  *  - do_step, exit_initialization_mode and setup methods may return a bool (False: Discard for
  *    do_step, Error otherwise) or an fmi2Status int; None means OK.
+ *  - Fast path: a slave may offer real_regions(), a list of (first_vr, array, writable);
+ *    element i of the float64 array is value reference first_vr + i. fmi2GetReal of values
+ *    that all lie in regions, and fmi2SetReal of finite values that all lie in writable
+ *    regions, are then served here by copying, without the GIL or any Python call. The
+ *    regions are queried again after every other call into the slave (initialisation,
+ *    parameters, state restore); do_step and the Real accessors must keep those arrays.
+ *    Anything else (a non-finite value: the slave names it) goes to the slave as before.
  *  - Log messages go to the FMI logger with the format "%s" (never as a format themselves).
  *  - The interpreter of the host is used when there is one (fmpy, libcosimpy); otherwise
  *    Python is initialised on first instantiation.
@@ -20,14 +27,29 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <stdarg.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "fmi2Functions.h"
 
+#define MAX_REGIONS 8
+
+typedef struct {                     /* Reals the slave keeps in a float64 array */
+    fmi2ValueReference first;
+    size_t n;
+    double *data;
+    int writable;
+    Py_buffer view;                  /* holds the array while we point into it */
+} Region;
+
 typedef struct {
     PyObject *slave;
+    PyObject *m_real_regions;        /* NULL if the slave has none */
+    Region regions[MAX_REGIONS];
+    int n_regions;
     PyObject *log_queue;             /* list of LogMsg (status, category, msg) */
     PyObject *m_do_step;             /* bound methods, looked up once */
     PyObject *m_set_real_buffer;     /* NULL if the slave has none */
@@ -41,6 +63,8 @@ typedef struct {
     int stop_defined;
     double stop_time;
 } Component;
+
+static void refresh_regions(Component *c);
 
 /* ------------------------------------------------------------------ logging ------------- */
 
@@ -149,8 +173,79 @@ static fmi2Status call(Component *c, const char *method, fmi2Status when_false,
         Py_DECREF(r);
         flush_log(c);
     }
+    refresh_regions(c);
     PyGILState_Release(g);
     return status;
+}
+
+/* ------------------------------------------------------------------ fast path ---------- */
+
+static void release_regions(Component *c) /* GIL held */
+{
+    for (int i = 0; i < c->n_regions; i++)
+        PyBuffer_Release(&c->regions[i].view);
+    c->n_regions = 0;
+}
+
+/* Ask the slave for its regions again (GIL held). On any problem the fast path is off and
+   every value goes through the slave's methods. */
+static void refresh_regions(Component *c)
+{
+    release_regions(c);
+    if (!c->m_real_regions)
+        return;
+    PyObject *r = PyObject_CallNoArgs(c->m_real_regions);
+    PyObject *seq = r ? PySequence_Fast(r, "real_regions must return a sequence") : NULL;
+    int ok = seq != NULL;
+    Py_ssize_t n = ok ? PySequence_Fast_GET_SIZE(seq) : 0;
+    for (Py_ssize_t i = 0; ok && i < n; i++) {
+        PyObject *item = PySequence_Fast_GET_ITEM(seq, i);
+        unsigned long first;
+        PyObject *array;
+        int writable;
+        if (c->n_regions == MAX_REGIONS || !PyArg_ParseTuple(item, "kOp", &first, &array,
+                                                             &writable)) {
+            ok = 0;
+            break;
+        }
+        Region *g = &c->regions[c->n_regions];
+        int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
+        if (PyObject_GetBuffer(array, &g->view, flags) != 0) {
+            ok = 0;
+            break;
+        }
+        if (g->view.itemsize != sizeof(double) || !g->view.format
+            || strcmp(g->view.format, "d") != 0) {
+            PyBuffer_Release(&g->view);
+            ok = 0;
+            break;
+        }
+        g->first = (fmi2ValueReference)first;
+        g->n = (size_t)g->view.len / sizeof(double);
+        g->data = (double *)g->view.buf;
+        g->writable = writable;
+        c->n_regions++;
+    }
+    Py_XDECREF(seq);
+    Py_XDECREF(r);
+    if (!ok) {
+        if (PyErr_Occurred())
+            PyErr_Clear();
+        release_regions(c);
+        log_c(c, fmi2Warning, "logStatusWarning", "real_regions() unusable: values go through "
+              "the slave's methods");
+    }
+}
+
+/* Where the value of vr lives, or NULL. */
+static double *region_slot(const Component *c, fmi2ValueReference vr, int for_writing)
+{
+    for (int i = 0; i < c->n_regions; i++) {
+        const Region *g = &c->regions[i];
+        if (vr >= g->first && vr - g->first < g->n)
+            return (for_writing && !g->writable) ? NULL : g->data + (vr - g->first);
+    }
+    return NULL;
 }
 
 /* ------------------------------------------------------------------ instantiation ------- */
@@ -217,6 +312,27 @@ static PyObject *find_slave_class(PyObject *module)
     return found;
 }
 
+/* Remove sys.path entries that name a ".../resources" folder that is gone. */
+static void drop_stale_resources(PyObject *sys_path)
+{
+    for (Py_ssize_t i = PyList_GET_SIZE(sys_path) - 1; i >= 0; --i) {
+        PyObject *item = PyList_GET_ITEM(sys_path, i); /* borrowed */
+        if (!PyUnicode_Check(item))
+            continue;
+        const char *p = PyUnicode_AsUTF8(item);
+        if (!p) {
+            PyErr_Clear();
+            continue;
+        }
+        size_t n = strlen(p);
+        const char *tail = "/resources";
+        size_t t = strlen(tail);
+        struct stat st;
+        if (n >= t && strcmp(p + n - t, tail) == 0 && stat(p, &st) != 0)
+            PySequence_DelItem(sys_path, i);
+    }
+}
+
 static PyObject *optional_method(PyObject *obj, const char *name)
 {
     PyObject *m = PyObject_GetAttrString(obj, name);
@@ -251,9 +367,12 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     char *resources = path_from_uri(fmuResourceLocation ? fmuResourceLocation : "");
     PyObject *module = NULL, *cls = NULL, *kwargs = NULL, *args = NULL;
     int ok = 0;
-    /* sys.path: the resources folder first, once */
+    /* sys.path: the resources folder first, once; resources folders that no longer exist
+       (a master removed an earlier extraction) are dropped so the list does not grow */
     PyObject *sys_path = PySys_GetObject("path"); /* borrowed */
     PyObject *res = PyUnicode_FromString(resources);
+    if (sys_path && PyList_Check(sys_path))
+        drop_stale_resources(sys_path);
     if (sys_path && res) {
         int present = PySequence_Contains(sys_path, res);
         if (present == 0)
@@ -309,6 +428,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     }
     c->m_set_real_buffer = optional_method(c->slave, "set_real_buffer");
     c->m_get_real_buffer = optional_method(c->slave, "get_real_buffer");
+    c->m_real_regions = optional_method(c->slave, "real_regions");
+    refresh_regions(c);
     ok = 1;
 done:
     Py_XDECREF(res);
@@ -318,6 +439,8 @@ done:
     Py_XDECREF(args);
     free(resources);
     if (!ok) {
+        release_regions(c);
+        Py_CLEAR(c->m_real_regions);
         Py_CLEAR(c->slave);
         Py_CLEAR(c->log_queue);
         Py_CLEAR(c->m_do_step);
@@ -340,6 +463,8 @@ void fmi2FreeInstance(fmi2Component comp)
     if (!c)
         return;
     PyGILState_STATE g = PyGILState_Ensure();
+    release_regions(c);
+    Py_CLEAR(c->m_real_regions);
     Py_CLEAR(c->slave);
     Py_CLEAR(c->log_queue);
     Py_CLEAR(c->m_do_step);
@@ -423,6 +548,16 @@ fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
         return fmi2Error;
     if (nvr == 0)
         return fmi2OK;
+    if (c->n_regions) { /* all finite and all in writable regions: copy, no Python */
+        size_t i = 0;
+        while (i < nvr && isfinite(value[i]) && region_slot(c, vr[i], 1))
+            i++;
+        if (i == nvr) {
+            for (i = 0; i < nvr; i++)
+                *region_slot(c, vr[i], 1) = value[i];
+            return fmi2OK;
+        }
+    }
     PyGILState_STATE g = PyGILState_Ensure();
     PyObject *r;
     if (c->m_set_real_buffer) {
@@ -457,6 +592,16 @@ fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
         return fmi2Error;
     if (nvr == 0)
         return fmi2OK;
+    if (c->n_regions) { /* all in regions: copy, no Python */
+        size_t i = 0;
+        while (i < nvr && region_slot(c, vr[i], 0))
+            i++;
+        if (i == nvr) {
+            for (i = 0; i < nvr; i++)
+                value[i] = *region_slot(c, vr[i], 0);
+            return fmi2OK;
+        }
+    }
     PyGILState_STATE g = PyGILState_Ensure();
     fmi2Status status = fmi2OK;
     if (c->m_get_real_buffer) {
@@ -519,6 +664,7 @@ static fmi2Status set_ints(Component *c, const char *method, const fmi2ValueRefe
     fmi2Status status = r ? result_status(r, fmi2Error) : py_error(c, method);
     Py_XDECREF(r);
     flush_log(c);
+    refresh_regions(c);
     PyGILState_Release(g);
     return status;
 }
@@ -604,6 +750,7 @@ fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size
     fmi2Status status = r ? result_status(r, fmi2Error) : py_error(c, "setString");
     Py_XDECREF(r);
     flush_log(c);
+    refresh_regions(c);
     PyGILState_Release(g);
     return status;
 }
@@ -710,6 +857,7 @@ fmi2Status fmi2SetFMUstate(fmi2Component comp, fmi2FMUstate state)
     fmi2Status status = r ? result_status(r, fmi2Error) : py_error(c, "setFMUstate");
     Py_XDECREF(r);
     flush_log(c);
+    refresh_regions(c);
     PyGILState_Release(g);
     return status;
 }

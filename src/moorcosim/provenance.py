@@ -15,6 +15,7 @@ from . import __version__
 
 _SUFFIXES = (".py", ".toml", ".json", ".nc")
 _cache: dict[Path, str] = {}
+_file_cache: dict[Path, str] = {}
 
 
 def source_hash(package_dir: Path | None = None) -> str:
@@ -48,6 +49,19 @@ def file_hash(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+def loaded_file_hash(path: Path) -> str:
+    """``file_hash`` of a loaded module's file, remembered for the life of the process.
+
+    A master may delete the folder it extracted the first FMU to and instantiate the FMU
+    again from a new folder, while the module in ``sys.modules`` still names the first
+    folder's file: the hash is that of the code that was loaded, taken while it existed.
+    """
+    key = Path(path).resolve()
+    if key not in _file_cache:
+        _file_cache[key] = file_hash(key)
+    return _file_cache[key]
+
+
 def bundle_record(adapter_file: Path) -> dict[str, str]:
     """What an FMU built now bundles: this package and the adapter file."""
     info = describe()
@@ -74,7 +88,7 @@ def check_bundle(resources: Path, adapter_file: Path) -> None:
                         f"{str(record.get('source_hash'))[:12]}) but this process already runs "
                         f"moorcosim {loaded['version']} (source {loaded['source_hash'][:12]}) "
                         f"from {loaded['location']}")
-    if record.get("adapter_hash") != file_hash(adapter_file):
+    if record.get("adapter_hash") != loaded_file_hash(adapter_file):
         problems.append(f"its adapter {record.get('adapter')} differs from the one already "
                         f"loaded in this process ({adapter_file})")
     if problems:

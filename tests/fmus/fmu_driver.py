@@ -2,26 +2,18 @@
 
 from __future__ import annotations
 
-from ctypes import byref
 from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import (
-    FMU2Slave,
-    calloc,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    free,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi2 import FMU2Slave
+
+from moorcosim_orchestrator import fmi_logging
+from moorcosim_orchestrator.fmi_logging import STATUS
 
 INPUTS = ["fairlead_x", "fairlead_y", "fairlead_z", "fairlead_vx", "fairlead_vy", "fairlead_vz"]
 OUTPUTS = ["Fx", "Fy", "Fz", "tension_fairlead", "tension_anchor", "anchor_pos_x",
            "anchor_pos_y", "laid_length", "residual"]
-STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
 
 
 class FmuInstance:
@@ -33,18 +25,15 @@ class FmuInstance:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages: list[tuple[str, str]] = []
 
-        def logger(env, instance, status, category, message):
-            self.messages.append((STATUS[status], message.decode("utf-8")))
+        def handler(status, category, text):
+            self.messages.append((STATUS[status], text))
 
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(logger)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(cb))
-        self._callbacks = (cb, logger)  # keep them alive
+        # one process-wide logger routed by instance name (fmpy's proxy keeps one global)
+        self.route = fmi_logging.register(name, handler)
+        cb = fmi_logging.callbacks()
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=name)
+                             instanceName=self.route)
         self.fmu.instantiate(callbacks=cb, loggingOn=True)
 
     def initialize(self, start_time: float = 0.0, strings: dict | None = None,
@@ -76,6 +65,7 @@ class FmuInstance:
             self.fmu.terminate()
         finally:
             self.fmu.freeInstance()
+            fmi_logging.unregister(self.route)
 
 
 def _status(exc: Exception) -> str:

@@ -132,6 +132,54 @@ def test_instances_are_independent(fmu_path, unzipped):
     b.close()
 
 
+def test_messages_reach_the_instance_that_sent_them(fmu_path, unzipped):
+    """fmpy's logger proxy keeps one global callback; the routed logger must still hand each
+    instance its own messages (the newest instance used to receive them all)."""
+    a = FmuLine(fmu_path, unzipped, "same")
+    b = FmuLine(fmu_path, unzipped, "same")  # same name: routed as "same#2"
+    a.initialize(strings={"line_file": TABLE41})
+    b.initialize(strings={"line_file": TABLE41})
+    assert a.route != b.route
+    assert a.step(0.0, DT, [float("nan"), 0.0, -22.05], [0.0, 0.0, 0.0]) == "ERROR"
+    assert any("fairlead_x = nan" in m for m in a.errors())
+    assert b.errors() == []
+    a.close()
+    b.close()
+
+
+def test_a_freed_instance_leaves_no_dangling_logger(fmu_path, unzipped, tmp_path):
+    """Once an instance is freed, an FMU instantiated with fmpy's default callbacks still logs
+    safely (with a per-instance callback fmpy's proxy jumped into freed memory: segfault)."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "dangling.py"
+    script.write_text(f"""
+import gc, sys
+sys.path.insert(0, {str(Path(__file__).parent)!r})
+from fmu_driver import FmuLine
+from fmpy import read_model_description
+from fmpy.fmi2 import FMU2Slave
+fmu = FmuLine({str(fmu_path)!r}, {str(unzipped)!r}, "first")
+fmu.initialize(strings={{"line_file": {TABLE41!r}}})
+fmu.close()
+del fmu
+gc.collect()
+md = read_model_description({str(fmu_path)!r})
+s = FMU2Slave(guid=md.guid, unzipDirectory={str(unzipped)!r},
+              modelIdentifier=md.coSimulation.modelIdentifier, instanceName="second")
+s.instantiate(loggingOn=True)  # fmpy's default callbacks
+s.setupExperiment(startTime=0.0)
+s.enterInitializationMode()
+s.exitInitializationMode()  # logs the line's statics
+print("survived")
+""")
+    r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "survived" in r.stdout
+
+
 # -------------------------------------------------------------------------------- errors
 def _failed(fmu: FmuLine, *phrases: str) -> None:
     status = fmu.step(0.0, DT, [0.0, 0.0, -22.05], [0.0, 0.0, 0.0])
@@ -272,3 +320,20 @@ def test_the_adapter_also_runs_on_pythonfmus_own_runtime(tmp_path):
     np.testing.assert_allclose(fmu.outputs(), direct_outputs(ml), rtol=1e-12)
     assert fmu.step(3.0, DT, [float("nan"), 0.0, -22.05], [0.0, 0.0, 0.0]) == "DISCARD"
     fmu.close()
+
+
+def test_simulate_fmu_twice_in_a_row_runs_the_default_line_again(fmu_path):
+    """fmpy extracts each call to a fresh folder and deletes it after: the second run must not
+    read the first folder's files (module cached in sys.modules) nor grow sys.path."""
+    import sys
+
+    from fmpy import simulate_fmu
+
+    runs, path_lengths = [], []
+    for _ in range(3):
+        runs.append(simulate_fmu(str(fmu_path), output=["tension_fairlead"], step_size=DT,
+                                 stop_time=1.0, output_interval=DT))
+        path_lengths.append(len(sys.path))
+    for res in runs[1:]:
+        assert np.array_equal(res["tension_fairlead"], runs[0]["tension_fairlead"])
+    assert path_lengths[2] == path_lengths[1]

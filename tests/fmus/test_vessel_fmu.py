@@ -401,3 +401,21 @@ def test_the_vessel_buffer_views_are_live_and_read_only(table):
     for view in (sv, lr):
         with pytest.raises(ValueError):
             view[0] = 1.0
+
+
+def test_simulate_fmu_twice_in_a_row_runs_the_default_vessel_again(fmu_path):
+    """fmpy extracts each call to a fresh folder and deletes it after: the second run must read
+    the shipped vessel from its own folder, not the first one's, and not grow sys.path."""
+    import sys
+
+    from fmpy import simulate_fmu
+
+    runs, path_lengths = [], []
+    for _ in range(3):
+        runs.append(simulate_fmu(str(fmu_path), start_values={"current_speed": 0.5},
+                                 step_size=0.1, stop_time=1.0, output=["u"],
+                                 output_interval=0.1))
+        path_lengths.append(len(sys.path))
+    for res in runs[1:]:
+        assert np.array_equal(res["u"], runs[0]["u"])
+    assert path_lengths[2] == path_lengths[1]

@@ -52,11 +52,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from importlib import resources
 from pathlib import Path
 
 from ..errors import InputError
 from ..schema import FieldReader, parse_text
+from ..shipped import shipped_file
 
 KNOT = 1852.0 / 3600.0
 COUPLINGS = ("gauss-seidel", "jacobi")
@@ -166,7 +166,7 @@ _LINE = {"name", "file", "fairlead", "bearing_deg", "pretension"}
 
 def shipped(kind: str, name: str) -> Path | None:
     """A file shipped with the package (``kind`` = "lines" or "vessels"), by bare name."""
-    p = Path(str(resources.files("moorcosim") / "data" / kind / f"{name}.toml"))
+    p = shipped_file(kind, f"{name}.toml")
     return p if p.is_file() else None
 
 

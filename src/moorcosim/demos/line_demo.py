@@ -9,17 +9,17 @@ from __future__ import annotations
 import argparse
 import math
 import time
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
 from ..mooring import MooringLine, load_line
 from ..mooring.prescribed import CircularMotion
+from ..shipped import shipped_file
 
 
 def default_line_path() -> str:
-    return str(resources.files("moorcosim") / "data" / "lines" / "table41_single.toml")
+    return str(shipped_file("lines", "table41_single.toml"))
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:

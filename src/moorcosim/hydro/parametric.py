@@ -25,7 +25,6 @@ from __future__ import annotations
 import math
 import tomllib
 from dataclasses import asdict, dataclass
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +33,7 @@ from scipy.special import gammaln
 
 from ..constants import RHO_WATER
 from ..errors import InputError
+from ..shipped import shipped_file
 from .geometry import Hull, Station, _number, _triple, check_equilibrium
 
 POINTS_PER_SECTION = 121
@@ -131,7 +131,7 @@ def load_particulars(path: str | Path) -> Particulars:
 
 def default_particulars() -> Particulars:
     """ESSO OSAKA (thesis Table 3.3 / thesis-facts.toml), the default hull's particulars."""
-    p = resources.files("moorcosim") / "data" / "hulls" / "esso_osaka.toml"
+    p = shipped_file("hulls", "esso_osaka.toml")
     with p.open("rb") as f:
         return particulars_from_dict(tomllib.load(f), "esso_osaka.toml")
 

@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from ..errors import ConvergenceError, InputError
+from ..shipped import shipped_file
 from . import kernels as K
 from .catenary import (
     CatenaryError,
@@ -27,11 +29,9 @@ from .mesh import LineMesh, anchor_weight_in_water, build_mesh
 MAX_REDO = 8  # re-solves of one step after contact/slack changes
 
 
-def default_line_path() -> str:
+def default_line_path(package_dir: Path | None = None) -> str:
     """The Chapter-5 line of thesis Table 5.1 shipped with the package (the FMU's default)."""
-    from importlib import resources
-
-    return str(resources.files("moorcosim") / "data" / "lines" / "table51.toml")
+    return str(shipped_file("lines", "table51.toml", package_dir=package_dir))
 
 
 @dataclass(frozen=True)

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -28,6 +27,8 @@ import numpy as np
 from ..constants import RHO_AIR, RHO_WATER
 from ..errors import InputError
 from ..schema import FieldReader, parse_text
+from ..shipped import shipped_file
+from .added_mass import clarke_sway_yaw, motora_surge
 from .hull_forces import KIJIMA_KEYS, MUTO_ANGLES_DEG, MUTO_COLUMNS, muto_nodes
 from .wind import fujiwara_coefficients
 
@@ -114,9 +115,9 @@ class VesselDefinition:
         return (x_midship - self.x_G, y, z_waterline - self.z_G)
 
 
-def default_vessel_path() -> Path:
+def default_vessel_path(package_dir: Path | None = None) -> Path:
     """The shipped ESSO OSAKA vessel file."""
-    return Path(str(resources.files("moorcosim") / "data" / "vessels" / "esso_osaka.toml"))
+    return shipped_file("vessels", "esso_osaka.toml", package_dir=package_dir)
 
 
 def load_vessel(path_or_text: str | Path) -> VesselDefinition:
@@ -174,8 +175,6 @@ def vessel_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | Non
         k = next(k for k, v in given.items() if v is not None)
         raise r.fail(f"added_mass.{k}", given[k], "only allowed with method = 'values'")
     if method == "clarke1983":
-        from .added_mass import clarke_sway_yaw, motora_surge
-
         my, izz = clarke_sway_yaw(L_pp, B, d, Cb, rho_w)
         given = {"m_x": motora_surge(mass, L_pp, mass / rho_w), "m_y": my, "i_zz": izz}
 

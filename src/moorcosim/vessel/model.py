@@ -36,6 +36,7 @@ from ..constants import GRAVITY
 from ..environment.ramp import ramp_factor
 from ..environment.waves import RegularWave
 from ..errors import InputError, MoorcosimError
+from .added_mass import motora_surge
 from .definition import VesselDefinition, load_vessel
 from .environment import Environment
 from .hull_forces import hull_lateral
@@ -398,8 +399,6 @@ class Vessel:
             return float(vd.m_x), float(vd.m_y), float(vd.i_zz)
         if self.coefficients is None:
             raise InputError("added_mass.method", "table", "needs a hydrodynamic table file")
-        from .added_mass import motora_surge
-
         a22, a66 = self.coefficients.A_sway_yaw_low
         if a22 <= 0.0 or a66 <= 0.0:
             raise InputError("added_mass.method", "table",
