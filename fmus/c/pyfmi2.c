@@ -89,7 +89,17 @@ static void flush_log(Component *c)
         const char *text = (msg && PyUnicode_Check(msg)) ? PyUnicode_AsUTF8(msg) : "";
         if (PyErr_Occurred())
             PyErr_Clear();
-        log_c(c, (fmi2Status)status, category ? category : "logAll", text ? text : "");
+        /* slave messages are printf formats by pythonfmu's convention (the adapters escape
+           '%' as "%%"); this runtime passes them as data, so render the escapes */
+        char plain[4096];
+        size_t j = 0;
+        for (const char *q = text ? text : ""; *q && j + 1 < sizeof plain; q++) {
+            plain[j++] = *q;
+            if (q[0] == '%' && q[1] == '%')
+                q++;
+        }
+        plain[j] = 0;
+        log_c(c, (fmi2Status)status, category ? category : "logAll", plain);
         Py_XDECREF(st);
         Py_XDECREF(cat);
         Py_XDECREF(msg);

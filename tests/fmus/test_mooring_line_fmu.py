@@ -147,6 +147,18 @@ def test_messages_reach_the_instance_that_sent_them(fmu_path, unzipped):
     b.close()
 
 
+def test_a_percent_sign_in_a_message_arrives_as_written(fmu_path, unzipped):
+    """Slave messages are printf formats by pythonfmu's convention ('%' escaped as '%%'); our
+    runtime passes them as data and renders the escape."""
+    text = line_path("table41_single").read_text().replace(
+        'name = "Table 4.1 single-component line"', 'name = "chain at 100% MBL"')
+    fmu = FmuLine(fmu_path, unzipped, "percent")
+    assert fmu.initialize(strings={"line_file": text}) == "OK"
+    logged = " | ".join(m for _, m in fmu.messages)
+    assert "chain at 100% MBL: 80 elements" in logged, logged
+    fmu.close()
+
+
 def test_a_freed_instance_leaves_no_dangling_logger(fmu_path, unzipped, tmp_path):
     """Once an instance is freed, an FMU instantiated with fmpy's default callbacks still logs
     safely (with a per-instance callback fmpy's proxy jumped into freed memory: segfault)."""
