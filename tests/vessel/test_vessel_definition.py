@@ -86,8 +86,9 @@ def test_muto_nodes_given_explicitly_must_respect_symmetry():
 
 
 def test_text_and_relative_table_path(tmp_path):
-    text = default_vessel_path().read_text().replace('# table_file = "esso_osaka.nc"',
-                                                     'table_file = "tables/x.nc"')
+    text = default_vessel_path().read_text()
+    assert 'table_file = "esso_osaka_tables.nc"' in text
+    text = text.replace('table_file = "esso_osaka_tables.nc"', 'table_file = "tables/x.nc"')
     p = tmp_path / "ship.toml"
     p.write_text(text)
     v = load_vessel(p)

@@ -138,7 +138,10 @@ def write_table(path: Path, *, coupled: bool = False, zeta: float = 0.02,
 
 @pytest.fixture(scope="session")
 def esso():
-    return load_vessel(default_vessel_path())
+    """The shipped ESSO OSAKA without its table: each test passes the table it means."""
+    from dataclasses import replace
+
+    return replace(load_vessel(default_vessel_path()), table_file=None)
 
 
 @pytest.fixture(scope="session")
