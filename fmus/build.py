@@ -30,6 +30,8 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 ADAPTERS = {"MooringLine": "mooring_line.py", "Vessel": "vessel.py"}
 """FMU model name -> adapter file in this folder."""
+SLAVE_BASE = "moorcosim_slave.py"
+"""What the adapters share (their base class), bundled beside each adapter."""
 
 # unit -> SI base-unit exponents (FMI 2.0 BaseUnit attributes)
 BASE_UNITS = {
@@ -48,7 +50,15 @@ BASE_UNITS = {
 def _load_adapter_module(path: Path):
     spec = importlib.util.spec_from_file_location(f"_moorcosim_adapter_{path.stem}", path)
     mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    folder = str(path.parent)
+    added = folder not in sys.path
+    if added:  # the adapter imports its base from beside it, as in the FMU's resources
+        sys.path.insert(0, folder)
+    try:
+        spec.loader.exec_module(mod)
+    finally:
+        if added:
+            sys.path.remove(folder)
     return mod
 
 
@@ -164,8 +174,9 @@ def build_fmu(model: str, out_dir: Path, runtime: str = "moorcosim") -> Path:
         shutil.copytree(_package_dir(), pkg, ignore=shutil.ignore_patterns("__pycache__",
                                                                             "*.pyc"))
         record = tmp / BUNDLE_FILE
-        record.write_text(json.dumps(bundle_record(adapter), indent=2))
-        fmu = FmuBuilder.build_FMU(adapter, dest=out_dir, project_files=[pkg, record],
+        record.write_text(json.dumps(bundle_record(adapter, HERE / SLAVE_BASE), indent=2))
+        fmu = FmuBuilder.build_FMU(adapter, dest=out_dir,
+                                   project_files=[pkg, record, HERE / SLAVE_BASE],
                                    canGetAndSetFMUstate=True,
                                    canHandleVariableCommunicationStepSize=True)
     fmu = Path(fmu)

@@ -10,25 +10,23 @@ y to port of the centreline, z up from the still waterline at rest (m). The vess
 (``x_G``, ``KG``, ``d``) converts them (``VesselDefinition.fairlead_from_hull``); a bellmouth at
 the keel on the centreline, 160 m forward of midship, is (160, 0, -d).
 
-Errors never leave as Python exceptions (pythonfmu 0.7.0 turns any exception into fmi2Fatal and
-destroys the instance): they are logged through the FMI logger with status Error, naming the
-problem, and the next ``fmi2DoStep`` returns fmi2Discard; outputs keep their last valid values,
-never NaN. See docs/fmus.md.
+Errors, logging and the Real value plumbing are those of ``moorcosim_slave.MoorcosimSlave``
+(bundled beside this file): every problem is logged with status Error, naming it, and the
+next ``fmi2DoStep`` returns fmi2Discard; outputs keep their last valid values, never NaN. See
+docs/fmus.md.
 """
 
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
-from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real, String
+from moorcosim_slave import MoorcosimSlave
+from pythonfmu import Boolean, Fmi2Causality, Fmi2Variability, Integer, Real, String
 from pythonfmu.enums import Fmi2Status
 
 from moorcosim.errors import MoorcosimError
-from moorcosim.provenance import check_bundle
 from moorcosim.shipped import bundled_package
-from moorcosim.value_regions import regions
 from moorcosim.vessel import (
     LOAD_NAMES,
     STATE_NAMES,
@@ -171,7 +169,7 @@ UNITS = {name: spec[0] for group in (REAL_PARAMETERS, INPUTS, OUTPUTS)
          for name, spec in group.items() if spec[0]}
 
 
-class Vessel(Fmi2Slave):
+class Vessel(MoorcosimSlave):
     """The FMU's slave (pythonfmu takes the model name from the class name)."""
 
     author = "moorcosim"
@@ -180,11 +178,10 @@ class Vessel(Fmi2Slave):
                    "hydrodynamic tables. Fairlead forces in, motions and fairlead positions "
                    "and velocities out")
 
+    WHAT = "vessel"
+
     def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        # All Python FMUs in a process share sys.modules: if another build's moorcosim or
-        # adapter is already loaded, this instance must not silently run it.
-        check_bundle(Path(self.resources or Path(__file__).parent), Path(__file__))
+        super().__init__(__file__, **kwargs)
         self._str = {name: "" for name in STRING_PARAMETERS}
         self._n_fairleads = 0
         self._n3 = 0  # 3 x the fairleads in use: the inputs that are checked and used
@@ -194,14 +191,10 @@ class Vessel(Fmi2Slave):
         self._par.update({name: 0.0 for name in _INITIAL})
         self._vessel: VesselModel | None = None
         self._F = np.zeros((MAX_FAIRLEADS, 3))  # the force inputs, earth frame, N
-        self._Fflat = self._F.reshape(-1)  # view
+        self._inputs = self._F.reshape(-1)  # view: the inputs in variable order
         self._Fused = self._F[:0]
-        self._out = np.zeros(N_OUT)  # every output (see OUTPUTS)
-        self._out_bytes = memoryview(self._out).cast("B")
-        self._buffer_plans = {}  # value-reference bytes -> byte span or index array
+        self._set_outputs(np.zeros(N_OUT))  # every output (see OUTPUTS)
         self._out_fairleads = self._out[O_FAIRLEADS:O_LOADS].reshape(MAX_FAIRLEADS, 6)
-        self._failure = ""
-        self._start_time = 0.0
 
         fixed = Fmi2Variability.fixed
         par = Fmi2Causality.parameter
@@ -234,17 +227,9 @@ class Vessel(Fmi2Slave):
                        getter=self._output_getter(idx))
             self.register_variable(var)
             self._out_index[var.value_reference] = idx
-        reals = [v for v in self.vars.values() if isinstance(v, Real)]
-        self._real_get = {v.value_reference: v.getter for v in reals}
-        self._real_set = {v.value_reference: v.setter for v in reals
-                          if v.causality != Fmi2Causality.output}
-        # fast paths for what a master does every step: all inputs at once, outputs at once
         by_name = {v.name: v.value_reference for v in self.vars.values()}
         self._input_vrs = [by_name[n] for n in INPUTS]
-        self._input_index = {vr: j for j, vr in enumerate(self._input_vrs)}
-        self._input_vr_bytes = np.array(self._input_vrs, dtype=np.uint32).tobytes()
-        self._F_bytes = memoryview(self._Fflat).cast("B")
-        self._output_vrs = {}  # tuple of value references -> function returning them
+        self._finish_registration()
 
     # ------------------------------------------------------------------ variable access
     @staticmethod
@@ -264,125 +249,26 @@ class Vessel(Fmi2Slave):
             self._n3 = 3 * min(max(self._n_fairleads, 0), MAX_FAIRLEADS)
 
     def _input_getter(self, j: int):
-        return lambda: self._Fflat[j]
+        return lambda: self._inputs[j]
 
     def _input_setter(self, j: int, name: str):
         def setter(value: float) -> None:
             if j < self._n3 and not math.isfinite(value):
                 self._error(f"{name} = {value}: must be a finite number (N)")
                 return
-            self._Fflat[j] = value  # unused fairleads' inputs are stored and ignored
+            self._inputs[j] = value  # unused fairleads' inputs are stored and ignored
 
         return setter
 
-    def _output_getter(self, idx: int):
-        return lambda: self._out[idx]
-
-    def get_real(self, vrs):
-        if not vrs:
-            return []
-        key = tuple(vrs)
-        fetch = self._output_vrs.get(key)
-        if fetch is not None:
-            return fetch()
-        get = self._real_get
-        values = []
-        for vr in vrs:
-            if vr in get:
-                values.append(float(get[vr]()))
-            else:
-                self.log(f"getReal: no Real variable has value reference {vr}",
-                         Fmi2Status.error)
-                values.append(0.0)
-        if all(vr in self._out_index for vr in vrs):
-            self._output_vrs[key] = self._fetcher([self._out_index[vr] for vr in vrs])
-        return values
-
-    def _fetcher(self, idx: list[int]):
-        """A function returning the outputs at these buffer indices: a slice when they are
-        consecutive (all outputs in variable order), else a gather."""
-        out = self._out
-        if idx == list(range(idx[0], idx[0] + len(idx))):
-            a, b = idx[0], idx[0] + len(idx)
-            return lambda: out[a:b].tolist()
-        where = np.array(idx)
-        return lambda: out.take(where).tolist()
-
-    def real_regions(self):
-        """The fast path of the moorcosim runtime (docs/fmus.md): the force inputs, which it
-        writes when finite, and every output, which it reads. These arrays never change."""
-        return ([(vr, a, True) for vr, a in regions(self._input_index, self._Fflat)]
-                + [(vr, a, False) for vr, a in regions(self._out_index, self._out)])
-
-    # -- the buffer interface of the moorcosim runtime (fmus/c/pyfmi2.c): memoryviews of bytes
-    # over the master's arrays; False means fmi2Error
-    def set_real_buffer(self, vrs, values) -> bool:
-        n3 = self._n3
-        if len(vrs) == 4 * n3 and vrs == self._input_vr_bytes[:4 * n3]:  # the used forces
-            if math.isfinite(sum(values.cast("d"))):
-                self._F_bytes[:8 * n3] = values
-                return True
-        failure = self._failure
-        self.set_real(list(vrs.cast("I")), list(values.cast("d")))
-        return self._failure == failure
-
-    def get_real_buffer(self, vrs, out) -> bool:
-        key = vrs.tobytes()
-        plan = self._buffer_plans.get(key)
-        if plan is None:
-            idx = [self._out_index.get(vr) for vr in vrs.cast("I")]
-            if None in idx:
-                dst = out.cast("d")
-                for i, v in enumerate(self.get_real(list(vrs.cast("I")))):
-                    dst[i] = v
-                return True
-            if idx == list(range(idx[0], idx[0] + len(idx))):
-                plan = self._buffer_plans[key] = (8 * idx[0], 8 * (idx[0] + len(idx)))
-            else:
-                plan = self._buffer_plans[key] = np.array(idx)
-        if isinstance(plan, tuple):
-            out[:] = self._out_bytes[plan[0]:plan[1]]
-        else:
-            np.frombuffer(out, dtype=np.float64)[:] = self._out[plan]
-        return True
-
-    def set_real(self, vrs, values):
-        n3 = self._n3
-        if len(vrs) == n3 and vrs == self._input_vrs[:n3]:  # the used fairleads' forces
-            if math.isfinite(sum(values)):
-                self._Fflat[:n3] = values
-                return
-        elif vrs == self._input_vrs:  # all 36 force inputs in one call
-            if math.isfinite(sum(values[:n3])):
-                self._Fflat[:] = values
-                return
-        put = self._real_set
-        for vr, value in zip(vrs, values, strict=True):
-            if vr in put:
-                put[vr](value)
-            else:
-                self.log(f"setReal: value reference {vr} is not a settable Real",
-                         Fmi2Status.error)
-
     # ---------------------------------------------------------------------- life cycle
-    def setup_experiment(self, start_time, stop_time=None, tolerance=None):
-        self._start_time = float(start_time)
-
-    def exit_initialization_mode(self):
-        """Build the vessel from the parameters: the outputs hold its initial state and the
-        fairlead positions and velocities computed from it."""
-        try:
-            self._build()
-            return True
-        except MoorcosimError as exc:
-            self._vessel = None
-            self._error(f"cannot set up the vessel: {exc}")
-        except Exception as exc:  # never let an exception reach pythonfmu (it would be fatal)
-            self._vessel = None
-            self._error(f"cannot set up the vessel (internal error): {exc!r}")
-        return False  # fmi2Error with the moorcosim runtime (pythonfmu's ignores it)
+    @property
+    def _model(self):
+        return self._vessel
 
     def _build(self) -> None:
+        """The vessel from the parameters: the outputs hold its initial state and the fairlead
+        positions and velocities computed from it."""
+        self._vessel = None
         n = self._n_fairleads
         if not 0 <= n <= MAX_FAIRLEADS:
             raise _ParameterError(f"n_fairleads = {n}: must be an integer from 0 to "
@@ -390,10 +276,10 @@ class Vessel(Fmi2Slave):
         for name, value in self._par.items():
             if not math.isfinite(value):
                 raise _ParameterError(f"{name} = {value}: must be a finite number")
-        bad = np.flatnonzero(~np.isfinite(self._Fflat[:3 * n]))
+        bad = np.flatnonzero(~np.isfinite(self._inputs[:3 * n]))
         if bad.size:
             name = list(INPUTS)[bad[0]]
-            raise _ParameterError(f"{name} = {self._Fflat[bad[0]]} (start value): must be a "
+            raise _ParameterError(f"{name} = {self._inputs[bad[0]]} (start value): must be a "
                                   "finite number (N)")
         vd = load_vessel(self._str["vessel_file"].strip()
                          or default_vessel_path(bundled_package(self.resources)))
@@ -445,37 +331,16 @@ class Vessel(Fmi2Slave):
         self._out_fairleads[:n, 3:] = self._vel_view
         out[O_LOADS:] = self._loads_view
 
-    def do_step(self, current_time, step_size):
-        if self._failure:
-            self.log(self._failure, Fmi2Status.error)
-            return False
+    def _advance(self, current_time, step_size) -> bool:
         vessel = self._vessel
-        if vessel is None:
-            self._error("doStep called before the vessel was initialised")
-            return False
         now = vessel.time
         if abs(current_time - now) > 1e-9 * max(1.0, abs(now)) + 1e-12:
             self.log(f"doStep at t = {current_time!r}: must equal the vessel's time {now!r} "
                      "(use fmi2SetFMUstate to roll back)", Fmi2Status.error)
             return False
-        try:
-            vessel.step(current_time, step_size, self._Fused)
-            self._refresh()
-            return True
-        except MoorcosimError as exc:
-            self.log(str(exc), Fmi2Status.error)
-        except Exception as exc:
-            self.log(f"internal error in the vessel step: {exc!r}", Fmi2Status.error)
-        return False
-
-    def _error(self, message: str) -> None:
-        """Log an error; the instance refuses to step from now on (fmi2Discard)."""
-        self._failure = message
-        self.log(message, Fmi2Status.error)
-
-    def log(self, msg: str, status=Fmi2Status.ok, category=None, debug=None):
-        """FMI log messages are printf formats for C masters: escape '%'."""
-        super().log(msg.replace("%", "%%"), status, category)
+        vessel.step(current_time, step_size, self._Fused)
+        self._refresh()
+        return True
 
     # --------------------------------------------------------------------------- state
     def _get_fmu_state(self):

@@ -57,12 +57,12 @@ def default_cache() -> Path:
 
 
 def fmu_key() -> str:
-    """Hash of what the FMUs are built from: the package, the adapters, the build step and the
-    C runtime."""
+    """Hash of what the FMUs are built from: the package, the adapters and their base, the
+    build step and the C runtime."""
     from moorcosim_fmus import build
 
     h = hashlib.sha256(source_hash().encode())
-    for name in [*sorted(build.ADAPTERS.values()), "build.py", "c/pyfmi2.c"]:
+    for name in [*sorted(build.ADAPTERS.values()), build.SLAVE_BASE, "build.py", "c/pyfmi2.c"]:
         h.update(file_hash(build.HERE / name).encode())
     return h.hexdigest()[:16]
 

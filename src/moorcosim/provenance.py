@@ -62,20 +62,23 @@ def loaded_file_hash(path: Path) -> str:
     return _file_cache[key]
 
 
-def bundle_record(adapter_file: Path) -> dict[str, str]:
-    """What an FMU built now bundles: this package and the adapter file."""
-    info = describe()
+def bundle_record(*slave_files: Path) -> dict:
+    """What an FMU built now bundles: this package and its slave's files (the adapter first,
+    then what it imports from beside it)."""
+    info: dict = describe()
     info.pop("location")
-    info["adapter"] = Path(adapter_file).name
-    info["adapter_hash"] = file_hash(adapter_file)
+    info["adapter"] = Path(slave_files[0]).name
+    info["slave_files"] = {Path(f).name: file_hash(f) for f in slave_files}
     return info
 
 
-def check_bundle(resources: Path, adapter_file: Path) -> None:
-    """Raise RuntimeError if the loaded package or adapter is not the one this FMU bundles.
+def check_bundle(resources: Path, *loaded_files: Path) -> None:
+    """Raise RuntimeError if the loaded package or slave files are not the ones this FMU
+    bundles.
 
-    ``resources`` is the FMU instance's own resources folder; no record there (the adapter run
-    from a source checkout) means nothing to check.
+    ``resources`` is the FMU instance's own resources folder; ``loaded_files`` the files of
+    the slave's modules as loaded in this process (the adapter and its base). No record there
+    (the adapter run from a source checkout) means nothing to check.
     """
     record_path = Path(resources) / BUNDLE_FILE
     if not record_path.is_file():
@@ -88,9 +91,11 @@ def check_bundle(resources: Path, adapter_file: Path) -> None:
                         f"{str(record.get('source_hash'))[:12]}) but this process already runs "
                         f"moorcosim {loaded['version']} (source {loaded['source_hash'][:12]}) "
                         f"from {loaded['location']}")
-    if record.get("adapter_hash") != loaded_file_hash(adapter_file):
-        problems.append(f"its adapter {record.get('adapter')} differs from the one already "
-                        f"loaded in this process ({adapter_file})")
+    recorded = record.get("slave_files", {})
+    for f in loaded_files:
+        if recorded.get(Path(f).name) != loaded_file_hash(f):
+            problems.append(f"its {Path(f).name} differs from the one already loaded in this "
+                            f"process ({f})")
     if problems:
         raise RuntimeError(
             "FMU built from a different moorcosim than the one loaded: " + "; ".join(problems)

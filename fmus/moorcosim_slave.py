@@ -1,0 +1,171 @@
+"""What the moorcosim FMU adapters share: errors, logging and the Real value plumbing.
+
+No physics here. An adapter (``mooring_line.py``, ``vessel.py``) subclasses ``MoorcosimSlave``,
+registers its variables, and sets:
+
+- ``self._inputs``: the float64 array of its Real inputs, ``self._input_vrs`` their value
+  references in array order;
+- ``self._out`` (through ``_set_outputs``): the float64 array of its Real outputs,
+  ``self._out_index`` value reference -> index into it;
+- ``WHAT`` (a word for messages), ``_model`` (the model, or None before initialisation),
+  ``_build()`` (initialisation) and ``_advance(t, h)`` (one step).
+
+Errors never leave as Python exceptions (pythonfmu 0.7.0 turns any exception into fmi2Fatal
+and destroys the instance): they are logged through the FMI logger with status Error, naming
+the problem, and the next ``fmi2DoStep`` returns fmi2Discard; outputs keep their last valid
+values, never NaN (docs/fmus.md). The FMU bundles this file next to its adapter.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from pythonfmu import Fmi2Slave, Real
+from pythonfmu.enums import Fmi2Status
+
+from moorcosim.errors import MoorcosimError
+from moorcosim.provenance import check_bundle
+from moorcosim.value_regions import regions
+
+
+class MoorcosimSlave(Fmi2Slave):
+    WHAT = "model"
+
+    def __init__(self, adapter_file: str, **kwargs):
+        super().__init__(**kwargs)
+        # All Python FMUs in a process share sys.modules: if another build's moorcosim or
+        # adapter is already loaded, this instance must not silently run it.
+        here = Path(adapter_file)
+        check_bundle(Path(self.resources or here.parent), here, Path(__file__))
+        self._failure = ""
+        self._start_time = 0.0
+        self._fetchers: dict[tuple, object] = {}  # value references -> function returning them
+
+    @property
+    def _model(self):
+        raise NotImplementedError
+
+    def _build(self) -> None:
+        raise NotImplementedError
+
+    def _advance(self, current_time: float, step_size: float) -> bool:
+        raise NotImplementedError
+
+    def _finish_registration(self) -> None:
+        """After the variables are registered: the Real accessors by value reference."""
+        reals = [v for v in self.vars.values() if isinstance(v, Real)]
+        self._real_get = {v.value_reference: v.getter for v in reals}
+        self._real_set = {v.value_reference: v.setter for v in reals if v.setter is not None
+                          and v.value_reference not in self._out_index}
+
+    def _set_outputs(self, out: np.ndarray) -> None:
+        self._out = out
+
+    def _output_getter(self, idx: int):
+        """Getter of the output at index ``idx`` (reads ``self._out`` when called)."""
+        return lambda: self._out[idx]
+
+    # ---------------------------------------------------------------------- messages
+    def _error(self, message: str) -> None:
+        """Log an error; the instance refuses to step from now on (fmi2Discard)."""
+        self._failure = message
+        self.log(message, Fmi2Status.error)
+
+    def log(self, msg: str, status=Fmi2Status.ok, category=None, debug=None):
+        """FMI log messages are printf formats for C masters: escape '%'."""
+        super().log(msg.replace("%", "%%"), status, category)
+
+    # ------------------------------------------------------------------- Real values
+    def real_regions(self):
+        """The fast path of the moorcosim runtime (docs/fmus.md, "Fast path"): the inputs,
+        which it writes when finite, and the outputs, which it reads. It asks again after
+        every call other than do_step and the Real accessors (``_set_outputs`` may replace the
+        output array at initialisation)."""
+        inputs = {vr: k for k, vr in enumerate(self._input_vrs)}
+        return ([(vr, a, True) for vr, a in regions(inputs, self._inputs)]
+                + [(vr, a, False) for vr, a in regions(self._out_index, self._out)])
+
+    def get_real(self, vrs):
+        key = tuple(vrs)
+        fetch = self._fetchers.get(key)
+        if fetch is not None:
+            return fetch()
+        get = self._real_get
+        values = []
+        for vr in vrs:
+            if vr in get:
+                values.append(float(get[vr]()))
+            else:
+                self.log(f"getReal: no Real variable has value reference {vr}",
+                         Fmi2Status.error)
+                values.append(0.0)
+        if vrs and all(vr in self._out_index for vr in vrs):
+            self._fetchers[key] = self._fetcher([self._out_index[vr] for vr in vrs])
+        return values
+
+    def _fetcher(self, idx: list[int]):
+        """The outputs at these indices: a slice when consecutive, else a gather. Reads
+        ``self._out`` when called (it may be replaced at initialisation)."""
+        if idx == list(range(idx[0], idx[0] + len(idx))):
+            a, b = idx[0], idx[0] + len(idx)
+            return lambda: self._out[a:b].tolist()
+        where = np.array(idx)
+        return lambda: self._out.take(where).tolist()
+
+    def set_real(self, vrs, values):
+        n = len(vrs)
+        if n and vrs == self._input_vrs[:n] and math.isfinite(sum(values)):
+            self._inputs[:n] = values  # the inputs in order: one assignment
+            return
+        put = self._real_set
+        for vr, value in zip(vrs, values, strict=True):
+            if vr in put:
+                put[vr](value)
+            else:
+                self.log(f"setReal: value reference {vr} is not a settable Real",
+                         Fmi2Status.error)
+
+    # the buffer interface of the moorcosim runtime (fmus/c/pyfmi2.c): memoryviews of bytes
+    # over the master's arrays, for what the fast path does not serve; False: fmi2Error
+    def set_real_buffer(self, vrs, values) -> bool:
+        failure = self._failure
+        self.set_real(list(vrs.cast("I")), list(values.cast("d")))
+        return self._failure == failure
+
+    def get_real_buffer(self, vrs, out) -> bool:
+        dst = out.cast("d")
+        for i, v in enumerate(self.get_real(list(vrs.cast("I")))):
+            dst[i] = v
+        return True
+
+    # -------------------------------------------------------------------- life cycle
+    def setup_experiment(self, start_time, stop_time=None, tolerance=None):
+        self._start_time = float(start_time)
+
+    def exit_initialization_mode(self):
+        """Build the model from the parameters and the inputs' start values."""
+        try:
+            self._build()
+            return True
+        except MoorcosimError as exc:
+            self._error(f"cannot set up the {self.WHAT}: {exc}")
+        except Exception as exc:  # never let an exception reach pythonfmu (it would be fatal)
+            self._error(f"cannot set up the {self.WHAT} (internal error): {exc!r}")
+        return False  # fmi2Error with the moorcosim runtime (pythonfmu's ignores it)
+
+    def do_step(self, current_time, step_size):
+        if self._failure:
+            self.log(self._failure, Fmi2Status.error)
+            return False
+        if self._model is None:
+            self._error(f"doStep called before the {self.WHAT} was initialised")
+            return False
+        try:
+            return self._advance(current_time, step_size)
+        except MoorcosimError as exc:
+            self.log(str(exc), Fmi2Status.error)
+        except Exception as exc:
+            self.log(f"internal error in the {self.WHAT} step: {exc!r}", Fmi2Status.error)
+        return False
