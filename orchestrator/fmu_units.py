@@ -15,10 +15,12 @@ import hashlib
 import json
 import logging
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -67,13 +69,41 @@ def fmu_key() -> str:
     return h.hexdigest()[:16]
 
 
+KEEP_BUILDS = 3
+"""prepare_fmus keeps this many other builds in a cache folder (the newest)..."""
+KEEP_SECONDS = 86400.0
+"""...and any build used within this time (another process may still run it)."""
+
+
+def prune_builds(cache: Path, current: str, keep: int = KEEP_BUILDS,
+                 keep_seconds: float = KEEP_SECONDS) -> list[Path]:
+    """Remove old build folders (``cache/<16 hex digits>/``) other than ``current``: all but
+    the ``keep`` newest, and only those not touched for ``keep_seconds``. Returns them."""
+    now = time.time()
+    old = sorted((p for p in Path(cache).iterdir()
+                  if p.is_dir() and p.name != current and re.fullmatch(r"[0-9a-f]{16}", p.name)),
+                 key=lambda p: p.stat().st_mtime, reverse=True)
+    removed = []
+    for p in old[keep:]:
+        if now - p.stat().st_mtime > keep_seconds:
+            shutil.rmtree(p, ignore_errors=True)
+            removed.append(p)
+    return removed
+
+
 def prepare_fmus(cache: Path | None = None, log: logging.Logger | None = None
                  ) -> dict[str, LoadedFmu]:
-    """Build (if needed) and extract (once) every FMU into ``cache/<key>/``."""
+    """Build (if needed) and extract (once) every FMU into ``cache/<key>/``; old builds are
+    pruned (``prune_builds``)."""
     from moorcosim_fmus import build
 
-    folder = Path(cache or default_cache()) / fmu_key()
+    key = fmu_key()
+    folder = Path(cache or default_cache()) / key
     folder.mkdir(parents=True, exist_ok=True)
+    os.utime(folder)  # in use: the pruning of other processes leaves it alone
+    for p in prune_builds(folder.parent, key):
+        if log:
+            log.info("removed the old FMU build %s", p)
     out = {}
     for model in build.ADAPTERS:
         fmu = folder / f"{model}.fmu"
