@@ -160,10 +160,9 @@ def build_fmu(model: str, out_dir: Path, runtime: str = "moorcosim") -> Path:
 
     binaries = Path(pythonfmu.__file__).parent / "resources" / "binaries"
     if not any(binaries.rglob("*.so")) and not any(binaries.rglob("*.dll")):
-        raise RuntimeError(
-            f"pythonfmu imported from {Path(pythonfmu.__file__).parent} has no FMU binaries: "
-            "this process has run Python FMUs, whose bundled pythonfmu copy is now the one "
-            "imported. Build in a fresh interpreter (python -m moorcosim_fmus.build).")
+        # this process has run Python FMUs: the pythonfmu it imports is an FMU's bundled copy,
+        # which has no binaries. Build in a fresh interpreter instead.
+        return build_in_fresh_interpreter(model, Path(out_dir), runtime)
 
     adapter = HERE / ADAPTERS[model]
     out_dir = Path(out_dir)
@@ -189,6 +188,17 @@ def build_fmu(model: str, out_dir: Path, runtime: str = "moorcosim") -> Path:
             so = compile_runtime(model, Path(tmp))
             replace[f"binaries/linux64/{model}.so"] = so.read_bytes()
     _rewrite_zip(fmu, replace)
+    return fmu
+
+
+def build_in_fresh_interpreter(model: str, out_dir: Path, runtime: str = "moorcosim") -> Path:
+    """``build_fmu`` in a new Python process (one that has not run Python FMUs)."""
+    proc = subprocess.run([sys.executable, "-m", "moorcosim_fmus.build", "--out", str(out_dir),
+                           "--runtime", runtime, model], capture_output=True, text=True)
+    fmu = out_dir / f"{model}.fmu"
+    if proc.returncode != 0 or not fmu.is_file():
+        raise RuntimeError(f"building {model}.fmu in a fresh interpreter failed: "
+                           f"{proc.stderr.strip()}")
     return fmu
 
 

@@ -40,6 +40,7 @@ class MoorcosimSlave(Fmi2Slave):
         here = Path(adapter_file)
         check_bundle(Path(self.resources or here.parent), here, Path(__file__))
         self._failure = ""
+        self._n_errors = 0  # Error messages logged so far: a call that logs one failed
         self._start_time = 0.0
         self._fetchers: dict[tuple, object] = {}  # value references -> function returning them
 
@@ -75,14 +76,17 @@ class MoorcosimSlave(Fmi2Slave):
 
     def log(self, msg: str, status=Fmi2Status.ok, category=None, debug=None):
         """FMI log messages are printf formats for C masters: escape '%'."""
+        if status in (Fmi2Status.error, Fmi2Status.fatal):
+            self._n_errors += 1
         super().log(msg.replace("%", "%%"), status, category)
 
     # ------------------------------------------------------------------- Real values
     def real_regions(self):
         """The fast path of the moorcosim runtime (docs/fmus.md, "Fast path"): the inputs,
         which it writes when finite, and the outputs, which it reads. It asks again after
-        every call other than do_step and the Real accessors (``_set_outputs`` may replace the
-        output array at initialisation)."""
+        instantiation, setup, initialisation, every set call that reaches Python and a state
+        restore; only there may an adapter replace these arrays (``_set_outputs`` does at
+        initialisation). do_step and the getters update them in place."""
         inputs = {vr: k for k, vr in enumerate(self._input_vrs)}
         return ([(vr, a, True) for vr, a in regions(inputs, self._inputs)]
                 + [(vr, a, False) for vr, a in regions(self._out_index, self._out)])
@@ -130,15 +134,16 @@ class MoorcosimSlave(Fmi2Slave):
     # the buffer interface of the moorcosim runtime (fmus/c/pyfmi2.c): memoryviews of bytes
     # over the master's arrays, for what the fast path does not serve; False: fmi2Error
     def set_real_buffer(self, vrs, values) -> bool:
-        failure = self._failure
+        errors = self._n_errors  # a refused value or reference logs an Error: fmi2Error
         self.set_real(list(vrs.cast("I")), list(values.cast("d")))
-        return self._failure == failure
+        return self._n_errors == errors
 
     def get_real_buffer(self, vrs, out) -> bool:
+        errors = self._n_errors  # an unknown reference logs an Error: fmi2Error
         dst = out.cast("d")
         for i, v in enumerate(self.get_real(list(vrs.cast("I")))):
             dst[i] = v
-        return True
+        return self._n_errors == errors
 
     # -------------------------------------------------------------------- life cycle
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):

@@ -58,8 +58,9 @@ _CALLBACKS.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
 
 
 def _install() -> None:
-    # addLoggerProxy stores the struct's logger as the proxy's target and puts the proxy in
-    # its place: reset the target first, or a second call would make the proxy call itself
+    # addLoggerProxy makes the struct's logger the proxy's (global) target and puts the proxy
+    # in its place; on a struct that already holds the proxy it does nothing. Reset the
+    # struct to our callback first so that the global target is ours again.
     _CALLBACKS.logger = _LOGGER
     addLoggerProxy(byref(_CALLBACKS))
 
@@ -90,5 +91,6 @@ def unregister(name: str) -> None:
 def callbacks() -> fmi2CallbackFunctions:
     """The process-wide callbacks; also points fmpy's proxy back at our logger, in case some
     other code (``fmpy.simulate_fmu(logger=...)``) redirected it since."""
-    _install()
+    with _lock:
+        _install()
     return _CALLBACKS

@@ -17,8 +17,6 @@ import logging
 import os
 import re
 import shutil
-import subprocess
-import sys
 import tempfile
 import time
 from dataclasses import dataclass
@@ -111,11 +109,10 @@ def prepare_fmus(cache: Path | None = None, log: logging.Logger | None = None
             with tempfile.TemporaryDirectory(dir=folder) as tmp:  # atomic: build, then rename
                 # in a fresh interpreter: a process that has run Python FMUs imports their
                 # bundled pythonfmu copy, which has no binaries
-                proc = subprocess.run([sys.executable, "-m", "moorcosim_fmus.build", "--out",
-                                       tmp, model], capture_output=True, text=True)
-                built = Path(tmp) / f"{model}.fmu"
-                if proc.returncode != 0 or not built.is_file():
-                    raise FmuError(f"building {model}.fmu failed: {proc.stderr.strip()}")
+                try:
+                    built = build.build_in_fresh_interpreter(model, Path(tmp))
+                except RuntimeError as exc:
+                    raise FmuError(str(exc)) from exc
                 os.replace(built, fmu)
             if log:
                 log.info("built %s", fmu)

@@ -15,8 +15,9 @@
  *    element i of the float64 array is value reference first_vr + i. fmi2GetReal of values
  *    that all lie in regions, and fmi2SetReal of finite values that all lie in writable
  *    regions, are then served here by copying, without the GIL or any Python call. The
- *    regions are queried again after every other call into the slave (initialisation,
- *    parameters, state restore); do_step and the Real accessors must keep those arrays.
+ *    regions are queried again after instantiation, setup, initialisation, every set call
+ *    that reaches the slave and a state restore; do_step and the getters must keep those
+ *    arrays (update them in place).
  *    Anything else (a non-finite value: the slave names it) goes to the slave as before.
  *  - Log messages go to the FMI logger with the format "%s" (never as a format themselves).
  *  - The interpreter of the host is used when there is one (fmpy, libcosimpy); otherwise
@@ -78,9 +79,16 @@ static void flush_log(Component *c)
 {
     if (!c->log_queue || !PyList_Check(c->log_queue) || PyList_GET_SIZE(c->log_queue) == 0)
         return;
-    Py_ssize_t n = PyList_GET_SIZE(c->log_queue);
+    /* take the messages out first: the host's logger may call back into this instance */
+    PyObject *items = PyList_GetSlice(c->log_queue, 0, PyList_GET_SIZE(c->log_queue));
+    if (!items) {
+        PyErr_Clear();
+        return;
+    }
+    PyList_SetSlice(c->log_queue, 0, PyList_GET_SIZE(items), NULL);
+    Py_ssize_t n = PyList_GET_SIZE(items);
     for (Py_ssize_t i = 0; i < n; i++) {
-        PyObject *m = PyList_GET_ITEM(c->log_queue, i);
+        PyObject *m = PyList_GET_ITEM(items, i);
         PyObject *st = PyObject_GetAttrString(m, "status");
         PyObject *cat = PyObject_GetAttrString(m, "category");
         PyObject *msg = PyObject_GetAttrString(m, "msg");
@@ -104,7 +112,7 @@ static void flush_log(Component *c)
         Py_XDECREF(cat);
         Py_XDECREF(msg);
     }
-    PyList_SetSlice(c->log_queue, 0, n, NULL);
+    Py_DECREF(items);
 }
 
 /* Log the pending Python exception as an error and clear it; returns fmi2Error. */
@@ -213,8 +221,10 @@ static void refresh_regions(Component *c)
         unsigned long first;
         PyObject *array;
         int writable;
-        if (c->n_regions == MAX_REGIONS || !PyArg_ParseTuple(item, "kOp", &first, &array,
-                                                             &writable)) {
+        if (c->n_regions == MAX_REGIONS) /* the rest go through the slave's methods */
+            break;
+        if (!PyArg_ParseTuple(item, "kOp", &first, &array, &writable)
+            || first > (unsigned long)(fmi2ValueReference)-1) {
             ok = 0;
             break;
         }
@@ -590,6 +600,7 @@ fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t
     fmi2Status status = r ? result_status(r, fmi2Error) : py_error(c, "setReal");
     Py_XDECREF(r);
     flush_log(c);
+    refresh_regions(c); /* a set that reached the slave (a parameter) may replace arrays */
     PyGILState_Release(g);
     return status;
 }

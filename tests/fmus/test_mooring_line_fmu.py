@@ -242,6 +242,29 @@ def test_nan_input(fmu_path, unzipped):
     fmu.close()
 
 
+def _call_status(fn, *args) -> str:
+    try:
+        fn(*args)
+    except Exception as exc:  # fmpy raises FMICallException on a non-OK status
+        return {2: "DISCARD", 3: "ERROR", 4: "FATAL"}.get(getattr(exc, "status", None), "?")
+    return "OK"
+
+
+def test_every_refused_value_or_reference_is_an_error(fmu_path, unzipped):
+    """The same bad value twice is refused twice; a reference that is not a Real, or not a
+    settable one, is an Error too (never OK with a logged complaint)."""
+    fmu = FmuLine(fmu_path, unzipped, "refused")
+    fmu.initialize(strings={"line_file": TABLE41})
+    for _ in range(2):
+        assert fmu.step(0.0, DT, [float("nan"), 0.0, -22.05], [0.0, 0.0, 0.0]) == "ERROR"
+    f = fmu.fmu
+    assert _call_status(f.getReal, [99999]) == "ERROR"
+    assert _call_status(f.setReal, [99999], [1.0]) == "ERROR"
+    assert _call_status(f.setReal, [fmu.vr["Fx"]], [1.0]) == "ERROR"  # an output
+    assert _call_status(f.getReal, [fmu.vr["Fx"], fmu.vr["dt_internal"]]) == "OK"
+    fmu.close()
+
+
 def test_a_second_build_of_another_version_fails_loudly(fmu_path, tmp_path):
     """An FMU whose bundle differs from the moorcosim already loaded must not run it."""
     other = tmp_path / "Other.fmu"
