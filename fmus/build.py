@@ -138,7 +138,7 @@ def compile_runtime(model: str, out_dir: Path) -> Path:
     source = HERE / "c" / "pyfmi2.c"
     so = Path(out_dir) / f"{model}.so"
     cc = os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc"
-    cmd = [*cc.split(), "-O2", "-fPIC", "-shared", "-Wall", "-o", str(so), str(source),
+    cmd = [*cc.split(), "-O2", "-fPIC", "-shared", "-pthread", "-Wall", "-o", str(so), str(source),
            f"-I{sysconfig.get_paths()['include']}",
            f"-I{Path(fmpy.__file__).parent / 'c-code'}"]
     proc = subprocess.run(cmd, capture_output=True, text=True)

@@ -29,6 +29,7 @@
 #include <Python.h>
 #include <stdarg.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -361,6 +362,17 @@ static PyObject *optional_method(PyObject *obj, const char *name)
     return m;
 }
 
+static pthread_once_t interpreter_once = PTHREAD_ONCE_INIT;
+
+/* A master without Python (a C master): start an interpreter and release the GIL. */
+static void start_interpreter(void)
+{
+    if (!Py_IsInitialized()) {
+        Py_InitializeEx(0);
+        PyEval_SaveThread();
+    }
+}
+
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
                               fmi2String fmuResourceLocation,
                               const fmi2CallbackFunctions *functions, fmi2Boolean visible,
@@ -379,10 +391,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         free(c);
         return NULL;
     }
-    if (!Py_IsInitialized()) { /* a C master: run our own interpreter, GIL released */
-        Py_InitializeEx(0);
-        PyEval_SaveThread();
-    }
+    pthread_once(&interpreter_once, start_interpreter); /* a C master: our own, once */
     PyGILState_STATE g = PyGILState_Ensure();
     char *resources = path_from_uri(fmuResourceLocation ? fmuResourceLocation : "");
     PyObject *module = NULL, *cls = NULL, *kwargs = NULL, *args = NULL;
@@ -391,6 +400,10 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
        (a master removed an earlier extraction) are dropped so the list does not grow */
     PyObject *sys_path = PySys_GetObject("path"); /* borrowed */
     PyObject *res = PyUnicode_FromString(resources);
+    if (!res) {
+        py_error(c, "the resources path");
+        goto done;
+    }
     if (sys_path && PyList_Check(sys_path))
         drop_stale_resources(sys_path);
     if (sys_path && res) {
@@ -430,6 +443,10 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     kwargs = Py_BuildValue("{s:s,s:s,s:O}", "instance_name", c->name, "resources", resources,
                            "visible", visible ? Py_True : Py_False);
     args = PyTuple_New(0);
+    if (!kwargs || !args) {
+        py_error(c, "the slave's arguments");
+        goto done;
+    }
     c->slave = PyObject_Call(cls, args, kwargs);
     if (!c->slave) {
         py_error(c, "instantiating the slave");
