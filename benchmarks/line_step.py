@@ -13,12 +13,12 @@ import math
 import os
 import platform
 import time
-from importlib import resources
 
 import numpy as np
 
 from moorcosim.mooring import MooringLine, load_line
 from moorcosim.mooring.prescribed import CircularMotion
+from moorcosim.shipped import shipped_file
 
 
 def machine() -> str:
@@ -40,7 +40,7 @@ def main() -> None:
     ap.add_argument("--dt", type=float, default=0.01)
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
-    path = resources.files("moorcosim") / "data" / "lines" / "table41_single.toml"
+    path = shipped_file("lines", "table41_single.toml")
     line = load_line(str(path))
     dt = args.dt
     n = int(round(args.duration / dt))

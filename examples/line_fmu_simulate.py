@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import math
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +18,7 @@ from fmpy import simulate_fmu
 
 from moorcosim.mooring import MooringLine, load_line
 from moorcosim.mooring.prescribed import CircularMotion
+from moorcosim.shipped import shipped_file
 
 INPUTS = ["fairlead_x", "fairlead_y", "fairlead_z", "fairlead_vx", "fairlead_vy", "fairlead_vz"]
 
@@ -49,7 +49,7 @@ def main() -> None:
         from moorcosim_fmus.build import build_fmu
 
         fmu = build_fmu("MooringLine", Path("build/fmus"))
-    line_file = str(resources.files("moorcosim") / "data" / "lines" / "table41_single.toml")
+    line_file = str(shipped_file("lines", "table41_single.toml"))
     dt = 0.01
     table = input_table(line_file, args.duration, dt)
     # the inputs' start values are the initial fairlead position

@@ -9,17 +9,17 @@ tension of each and its change. Usage: ``python examples/line_refinement.py`` (~
 from __future__ import annotations
 
 import math
-from importlib import resources
 
 import numpy as np
 
 from moorcosim.mooring import MooringLine, line_from_dict
 from moorcosim.mooring.linefile import parse_text
 from moorcosim.mooring.prescribed import CircularMotion, drive
+from moorcosim.shipped import shipped_file
 
 
 def line_dict(name: str) -> dict:
-    path = resources.files("moorcosim") / "data" / "lines" / f"{name}.toml"
+    path = shipped_file("lines", f"{name}.toml")
     return parse_text(path.read_text())
 
 

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
 from moorcosim.mooring.linefile import parse_text
+from moorcosim.shipped import shipped_file
 
-LINES = Path(str(resources.files("moorcosim") / "data" / "lines"))
+LINES = shipped_file("lines")
 
 
 def line_path(name: str) -> Path:

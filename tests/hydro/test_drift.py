@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import logging
 import math
-from importlib import resources
 
 import numpy as np
 import pytest
@@ -16,8 +15,9 @@ from moorcosim.hydro.drift import KL_SECTIONAL
 from moorcosim.hydro.geometry import load_offsets
 from moorcosim.hydro.hulls import load_hull
 from moorcosim.hydro.tables import compute_tables, wave_frequencies
+from moorcosim.shipped import shipped_file
 
-BOX = str(resources.files("moorcosim") / "data" / "hulls" / "box_barge.toml")
+BOX = str(shipped_file("hulls", "box_barge.toml"))
 RHO = 1025.0
 
 

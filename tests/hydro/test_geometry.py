@@ -5,7 +5,7 @@ from __future__ import annotations
 import copy
 import math
 import tomllib
-from importlib import resources
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,6 +20,7 @@ from moorcosim.hydro.parametric import (
     particulars_from_dict,
     superellipse_exponent,
 )
+from moorcosim.shipped import shipped_file
 
 BOX = {"name": "box", "station": [
     {"x": -10.0, "points": [[0.0, -2.0], [3.0, -2.0], [3.0, 0.0]]},
@@ -46,7 +47,7 @@ def test_box_offsets_volume_and_defaults() -> None:
 
 
 def test_shipped_box_barge_file() -> None:
-    path = resources.files("moorcosim") / "data" / "hulls" / "box_barge.toml"
+    path = shipped_file("hulls", "box_barge.toml")
     hull = load_offsets(str(path))
     assert hull.volume == pytest.approx(120 * 20 * 6)
     assert hull.mass_properties().centre_of_gravity == pytest.approx((0, 0, -1))
@@ -150,7 +151,10 @@ def test_parametric_hull_hits_particulars(extra: dict) -> None:
 
 
 def test_default_hull_is_esso_osaka() -> None:
-    with open("/work/shared/data/thesis-facts.toml", "rb") as f:
+    facts_file = Path(__file__).resolve().parents[3] / "shared" / "data" / "thesis-facts.toml"
+    if not facts_file.is_file():  # the checked thesis numbers live beside the repository
+        pytest.skip(f"{facts_file} not found (the project's shared data folder)")
+    with facts_file.open("rb") as f:
         facts = tomllib.load(f)["vessel"]["esso_osaka"]
     p = default_particulars()
     assert (p.L_pp, p.B, p.d, p.Cb, p.KG, p.lcb) == (facts["L_pp"], facts["B"], facts["d"],

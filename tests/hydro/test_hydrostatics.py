@@ -5,7 +5,6 @@ of the same hull (an independent quadrature of the same surface)."""
 from __future__ import annotations
 
 import logging
-from importlib import resources
 
 import numpy as np
 import pytest
@@ -14,9 +13,10 @@ from moorcosim.constants import GRAVITY
 from moorcosim.hydro.geometry import load_offsets
 from moorcosim.hydro.hulls import load_hull
 from moorcosim.hydro.hydrostatics import hydrostatics
+from moorcosim.shipped import shipped_file
 
 RHO = 1025.0
-BOX = str(resources.files("moorcosim") / "data" / "hulls" / "box_barge.toml")
+BOX = str(shipped_file("hulls", "box_barge.toml"))
 
 
 def test_box_barge_closed_form() -> None:

@@ -6,14 +6,14 @@ within 15 % or 0.05 (heave |X3|/a, pitch |X5|/(k a)). The comparison plot is wri
 from __future__ import annotations
 
 import logging
-from importlib import resources
 
 import pytest
 
 from moorcosim.hydro.capytaine_compare import compare, within
 from moorcosim.hydro.hulls import load_hull
+from moorcosim.shipped import shipped_file
 
-BOX = str(resources.files("moorcosim") / "data" / "hulls" / "box_barge.toml")
+BOX = str(shipped_file("hulls", "box_barge.toml"))
 
 
 def _check(spec: str) -> None:

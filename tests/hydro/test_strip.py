@@ -5,15 +5,15 @@ from __future__ import annotations
 import copy
 import math
 import tomllib
-from importlib import resources
 
 import numpy as np
 import pytest
 
 from moorcosim.hydro.geometry import hull_from_offsets
 from moorcosim.hydro.tables import compute_tables
+from moorcosim.shipped import shipped_file
 
-BOX = str(resources.files("moorcosim") / "data" / "hulls" / "box_barge.toml")
+BOX = str(shipped_file("hulls", "box_barge.toml"))
 
 
 def _box(zg: float) -> object:

@@ -6,7 +6,6 @@ from __future__ import annotations
 import logging
 import math
 import time
-from importlib import resources
 
 import numpy as np
 import pytest
@@ -24,8 +23,9 @@ from moorcosim.hydro.tables import (
     read_tables,
     write_tables,
 )
+from moorcosim.shipped import shipped_file
 
-BOX = str(resources.files("moorcosim") / "data" / "hulls" / "box_barge.toml")
+BOX = str(shipped_file("hulls", "box_barge.toml"))
 RHO = 1025.0
 
 
