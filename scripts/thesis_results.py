@@ -53,6 +53,20 @@ def after_ramp(out: Path) -> xr.Dataset:
     return ds.where(ds["time"] > ds.attrs["ramp_time"], drop=True)
 
 
+def _finish(fig, axes, name: str, title: str | None = None) -> None:
+    """Legend and grid on every axis, the title on the first, then write the figure."""
+    import matplotlib.pyplot as plt
+
+    for ax in axes:
+        ax.legend()
+        ax.grid(alpha=0.3)
+    if title:
+        axes[0].set_title(title)
+    fig.tight_layout()
+    fig.savefig(FIGURES / name, dpi=100)
+    plt.close(fig)
+
+
 def main() -> None:
     import matplotlib
 
@@ -80,12 +94,8 @@ def main() -> None:
     ax.axvline(5500, color="k", lw=0.5, ls="--")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("lateral mooring force (kN)")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    ax.set_title("Chapter 3, case 2 (current and waves from 30 deg): turret SP vs spread SM")
-    fig.tight_layout()
-    fig.savefig(FIGURES / "findings-sp-sm-lateral.png", dpi=100)
-    plt.close(fig)
+    _finish(fig, [ax], "findings-sp-sm-lateral.png", title="Chapter 3, case 2 (current and "
+            "waves from 30 deg): turret SP vs spread SM")
     rows.append(("With current at 30 deg, spread mooring carries a larger lateral mooring force "
                  "than turret mooring", f"mean abs Y_mooring after the ramp: SM-2 "
                  f"{lat['SM-2'] / 1e3:.0f} kN, SP-2 {lat['SP-2'] / 1e3:.0f} kN",
@@ -101,12 +111,7 @@ def main() -> None:
     ax.set_aspect("equal")
     ax.set_xlabel("x0 of G (m)")
     ax.set_ylabel("y0 of G (m)")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    ax.set_title("Chapter 3, case 2: trajectories of G")
-    fig.tight_layout()
-    fig.savefig(FIGURES / "findings-excursion.png", dpi=100)
-    plt.close(fig)
+    _finish(fig, [ax], "findings-excursion.png", title="Chapter 3, case 2: trajectories of G")
     rows.append(("Horizontal excursion shrinks from SL to DL to SP",
                  "max offset after the ramp: " + ", ".join(f"{n} {v:.0f} m"
                                                             for n, v in exc.items()),
@@ -121,12 +126,7 @@ def main() -> None:
         roll[n] = math.degrees(float(np.abs(after_ramp(outs[n])["roll"]).max()))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("roll (deg)")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    ax.set_title("Chapter 3, spread mooring, lambda/L = 1: roll")
-    fig.tight_layout()
-    fig.savefig(FIGURES / "findings-roll.png", dpi=100)
-    plt.close(fig)
+    _finish(fig, [ax], "findings-roll.png", title="Chapter 3, spread mooring, lambda/L = 1: roll")
     rows.append(("Waves at 60 deg give larger roll than at 30 deg",
                  f"max roll after the ramp: SM-17 (30 deg) {roll['SM-17']:.2f} deg, SM-21 "
                  f"(60 deg) {roll['SM-21']:.2f} deg", roll["SM-21"] > roll["SM-17"]))
@@ -145,12 +145,8 @@ def main() -> None:
         groups[n] = [max(t[0:3]), max(t[3:6]), max(t[6:9])]
         ax.set_title(f"{n}: fairlead tension per line")
         ax.set_xlabel("time (s)")
-        ax.grid(alpha=0.3)
-        ax.legend()
     axes[0].set_ylabel("tension (MN)")
-    fig.tight_layout()
-    fig.savefig(FIGURES / "findings-chapter5-groups.png", dpi=100)
-    plt.close(fig)
+    _finish(fig, axes, "findings-chapter5-groups.png")
     g4, g3 = groups["5-4A"], groups["5-3A"]
     rows.append(("Collinear Case 4A: the largest tension is in group II (lines 4-6)",
                  "max tension after the ramp, groups I/II/III: " + " / ".join(

@@ -978,42 +978,18 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
     return fmi2Error;
 }
 
-fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
-{
-    (void)c;
-    (void)s;
-    (void)value;
-    return fmi2Discard;
-}
+/* Asynchronous doStep is not offered: there is no status to query (Discard, as FMI says). */
+#define STATUS_QUERY(name, type)                                                        \
+    fmi2Status name(fmi2Component c, const fmi2StatusKind s, type *value)               \
+    {                                                                                   \
+        (void)c;                                                                        \
+        (void)s;                                                                        \
+        (void)value;                                                                    \
+        return fmi2Discard;                                                             \
+    }
 
-fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
-{
-    (void)c;
-    (void)s;
-    (void)value;
-    return fmi2Discard;
-}
-
-fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
-{
-    (void)c;
-    (void)s;
-    (void)value;
-    return fmi2Discard;
-}
-
-fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
-{
-    (void)c;
-    (void)s;
-    (void)value;
-    return fmi2Discard;
-}
-
-fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
-{
-    (void)c;
-    (void)s;
-    (void)value;
-    return fmi2Discard;
-}
+STATUS_QUERY(fmi2GetStatus, fmi2Status)
+STATUS_QUERY(fmi2GetRealStatus, fmi2Real)
+STATUS_QUERY(fmi2GetIntegerStatus, fmi2Integer)
+STATUS_QUERY(fmi2GetBooleanStatus, fmi2Boolean)
+STATUS_QUERY(fmi2GetStringStatus, fmi2String)

@@ -21,25 +21,17 @@ import numpy as np
 from scipy.integrate import quad
 
 
-def _pv(f, K: float, y: float) -> float:
-    """PV int_0^inf f(k) cos(k y) / (k - K) dk (f smooth and decaying like e^{k z})."""
-    a = quad(lambda k: f(k) * math.cos(k * y), 0.0, 2.0 * K, weight="cauchy", wvar=K,
-             limit=200)[0]
+def _pv(f, K: float, y: float, trig: str = "cos") -> float:
+    """PV int_0^inf f(k) trig(k y) / (k - K) dk, trig cos or sin (f smooth and decaying like
+    e^{k z})."""
+    fn = math.cos if trig == "cos" else math.sin
+    a = quad(lambda k: f(k) * fn(k * y), 0.0, 2.0 * K, weight="cauchy", wvar=K, limit=200)[0]
     if y > 1e-12:
-        b = quad(lambda k: f(k) / (k - K), 2.0 * K, np.inf, weight="cos", wvar=y, limlst=200)[0]
-    else:
+        b = quad(lambda k: f(k) / (k - K), 2.0 * K, np.inf, weight=trig, wvar=y, limlst=200)[0]
+    elif trig == "cos":
         b = quad(lambda k: f(k) / (k - K), 2.0 * K, np.inf, limit=400)[0]
-    return a + b
-
-
-def _pv_sin(f, K: float, y: float) -> float:
-    """PV int_0^inf f(k) sin(k y) / (k - K) dk."""
-    a = quad(lambda k: f(k) * math.sin(k * y), 0.0, 2.0 * K, weight="cauchy", wvar=K,
-             limit=200)[0]
-    if y > 1e-12:
-        b = quad(lambda k: f(k) / (k - K), 2.0 * K, np.inf, weight="sin", wvar=y, limlst=200)[0]
     else:
-        b = 0.0
+        b = 0.0  # sin(0) = 0
     return a + b
 
 
@@ -52,7 +44,7 @@ def wave_source(y: float, z: float, K: float) -> tuple[complex, complex, complex
     ay = abs(y)
     sg = 1.0 if y >= 0 else -1.0
     p = -_pv(lambda k: math.exp(k * z), K, ay) / math.pi
-    py = sg * _pv_sin(lambda k: k * math.exp(k * z), K, ay) / math.pi
+    py = sg * _pv(lambda k: k * math.exp(k * z), K, ay, "sin") / math.pi
     pz = -_pv(lambda k: k * math.exp(k * z), K, ay) / math.pi
     e = math.exp(K * z)
     p += -1j * e * math.cos(K * y)
@@ -66,9 +58,9 @@ def wave_dipole(y: float, z: float, K: float) -> tuple[complex, complex, complex
     ay = abs(y)
     sg = 1.0 if y >= 0 else -1.0
     # d/dy of -1/pi PV int e^{kz} cos(ky)/(k-K): +1/pi PV int k e^{kz} sin(ky)/(k-K)
-    p = sg * _pv_sin(lambda k: k * math.exp(k * z), K, ay) / math.pi
+    p = sg * _pv(lambda k: k * math.exp(k * z), K, ay, "sin") / math.pi
     pyy = _pv(lambda k: k * k * math.exp(k * z), K, ay) / math.pi
-    pyz = sg * _pv_sin(lambda k: k * k * math.exp(k * z), K, ay) / math.pi
+    pyz = sg * _pv(lambda k: k * k * math.exp(k * z), K, ay, "sin") / math.pi
     e = math.exp(K * z)
     p += 1j * K * e * math.sin(K * y)
     pyy += 1j * K * K * e * math.cos(K * y)

@@ -14,6 +14,7 @@ import math
 import numpy as np
 import pytest
 import scipy.linalg
+from vessel_tables import crossing_period, run_decay
 
 from moorcosim.vessel import Environment, Vessel, VesselState
 from moorcosim.vessel.definition import default_vessel_path, load_vessel
@@ -21,31 +22,18 @@ from moorcosim.vessel.definition import default_vessel_path, load_vessel
 DT = 0.05
 
 
-def _period(x: np.ndarray) -> float:
-    i = np.nonzero((x[:-1] < 0.0) & (x[1:] >= 0.0))[0]
-    t = (i + x[i] / (x[i] - x[i + 1])) * DT
-    assert len(t) >= 3
-    return float(np.mean(np.diff(t)))
-
-
 def _decay(vd, state: VesselState, dof: str, duration: float) -> np.ndarray:
     v = Vessel(vd, None, Environment(wave_lambda_over_L=1.0), initial_state=state,
                horizontal=False)
-    n = int(round(duration / DT))
-    x = np.empty(n + 1)
-    x[0] = getattr(v.state, dof)
-    for k in range(n):
-        v.step(k * DT, DT)
-        x[k + 1] = getattr(v.state, dof)
-    return x
+    return run_decay(v, dof, DT, duration)
 
 
 def test_roll_decay_period_with_the_shipped_tables():
     vd = load_vessel(default_vessel_path())
     c = Vessel(vd, None, Environment(wave_lambda_over_L=1.0)).coefficients
     T_ref = 2 * math.pi * math.sqrt((vd.I_xx + c.A[1, 1]) / c.C[1, 1])
-    assert _period(_decay(vd, VesselState(roll=0.02), "roll", 8 * T_ref)) == pytest.approx(
-        T_ref, rel=0.01)
+    x = _decay(vd, VesselState(roll=0.02), "roll", 8 * T_ref)
+    assert crossing_period(x, DT) == pytest.approx(T_ref, rel=0.01)
 
 
 def test_heave_pitch_decay_is_the_exact_solution_with_the_shipped_tables():

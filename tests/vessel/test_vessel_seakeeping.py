@@ -27,22 +27,6 @@ def rigid(esso):  # noqa: F811
     return np.diag([esso.mass, esso.I_xx, esso.I_yy])
 
 
-def run_decay(vessel: Vessel, dof: str, dt: float, duration: float) -> np.ndarray:
-    n = int(round(duration / dt))
-    out = np.empty(n + 1)
-    out[0] = getattr(vessel.state, dof)
-    for k in range(n):
-        vessel.step(k * dt, dt)
-        out[k + 1] = getattr(vessel.state, dof)
-    return out
-
-
-def crossing_period(x: np.ndarray, dt: float) -> float:
-    """Mean period from the upward zero crossings (linear interpolation between samples)."""
-    i = np.nonzero((x[:-1] < 0.0) & (x[1:] >= 0.0))[0]
-    t = (i + x[i] / (x[i] - x[i + 1])) * dt
-    assert len(t) >= 3
-    return float(np.mean(np.diff(t)))
 
 
 @pytest.mark.parametrize("dof, idx", [("heave", vt.IH), ("roll", vt.IR), ("pitch", vt.IP)])
@@ -56,8 +40,8 @@ def test_free_decay_period_equals_the_natural_period(esso, table_path, dof, idx)
     init = VesselState(**{dof: 0.5 if dof == "heave" else 0.02})
     v = Vessel(esso, table_path, Environment(wave_lambda_over_L=lam), initial_state=init)
     dt = 0.05
-    x = run_decay(v, dof, dt, 6 * T_ref)
-    T = crossing_period(x, dt)
+    x = vt.run_decay(v, dof, dt, 6 * T_ref)
+    T = vt.crossing_period(x, dt)
     assert T == pytest.approx(T_ref, rel=0.01)
     # tighter: the damped period of the linear oscillator with the table's B
     Bc = vt.damping(lam, False, 0.02)[idx, idx]
@@ -78,8 +62,8 @@ def test_coupled_heave_pitch_decay_matches_the_eigenperiods(esso, coupled_table_
     v = Vessel(esso, coupled_table_path, Environment(wave_lambda_over_L=lam),
                initial_state=VesselState(heave=mode[0], pitch=mode[1]))
     dt = 0.05
-    x = run_decay(v, "heave", dt, 6 * periods[0])
-    assert crossing_period(x, dt) == pytest.approx(periods[0], rel=0.01)
+    x = vt.run_decay(v, "heave", dt, 6 * periods[0])
+    assert vt.crossing_period(x, dt) == pytest.approx(periods[0], rel=0.01)
 
 
 def test_regular_wave_response_equals_the_rao(esso, damped_table_path):  # noqa: F811

@@ -136,6 +136,25 @@ def write_table(path: Path, *, coupled: bool = False, zeta: float = 0.02,
 # (no conftest.py here: tests/conftest.py is imported as "conftest" by the mooring tests)
 
 
+def run_decay(vessel, dof: str, dt: float, duration: float) -> np.ndarray:
+    """The time history of one state variable of a vessel stepped without loads."""
+    n = int(round(duration / dt))
+    out = np.empty(n + 1)
+    out[0] = getattr(vessel.state, dof)
+    for k in range(n):
+        vessel.step(k * dt, dt)
+        out[k + 1] = getattr(vessel.state, dof)
+    return out
+
+
+def crossing_period(x: np.ndarray, dt: float) -> float:
+    """Mean period from the upward zero crossings (linear interpolation between samples)."""
+    i = np.nonzero((x[:-1] < 0.0) & (x[1:] >= 0.0))[0]
+    t = (i + x[i] / (x[i] - x[i + 1])) * dt
+    assert len(t) >= 3
+    return float(np.mean(np.diff(t)))
+
+
 @pytest.fixture(scope="session")
 def esso():
     """The shipped ESSO OSAKA without its table: each test passes the table it means."""
