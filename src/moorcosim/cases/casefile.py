@@ -191,12 +191,9 @@ def load_case(path: str | Path) -> Case:
     return case_from_dict(parse_text(text, str(path)), source=str(path), base=path.parent)
 
 
-def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = None) -> Case:
-    r = FieldReader(source)
-    base = Path(base) if base is not None else Path.cwd()
-    r.no_unknown(data, _TOP, "")
-    name = r.string(data, "name", "") or Path(source).stem
-
+def _vessel_spec(r: FieldReader, data: dict, base: Path) -> VesselSpec:
+    """``[vessel]`` (optional): vessel and table files, initial position and heading, the 3-D
+    mooring switch (this module's docstring, docs/cases.md "Case-file schema")."""
     v = r.table(data, "vessel", _VESSEL, required=False) or {}
     vfile = r.string(v, "file", "vessel", "esso_osaka")
     tfile = r.string(v, "table_file", "vessel", "")
@@ -208,7 +205,12 @@ def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = No
         mooring_3d=r.boolean(v, "mooring_3d", "vessel", False))
     if tfile and not Path(vessel.table_file).is_file():
         raise r.fail("vessel.table_file", tfile, f"no such file (relative to {base})")
+    return vessel
 
+
+def _environment_spec(r: FieldReader, data: dict) -> EnvironmentSpec:
+    """``[environment]`` (optional): regular waves, wind and current (m/s or knots, not both),
+    directions they come from in degrees, the load ramp of thesis 3.5.1 (docs/cases.md)."""
     e = r.table(data, "environment", _ENV, required=False) or {}
     if "current_speed" in e and "current_speed_kn" in e:
         raise r.fail("environment.current_speed_kn", e["current_speed_kn"],
@@ -216,7 +218,7 @@ def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = No
     current = (r.number(e, "current_speed_kn", "environment", nonnegative=True) * KNOT
                if "current_speed_kn" in e else
                r.number(e, "current_speed", "environment", default=0.0, nonnegative=True))
-    env = EnvironmentSpec(
+    return EnvironmentSpec(
         wave_height=r.number(e, "wave_height", "environment", default=0.0, nonnegative=True),
         wave_lambda_over_L=r.number(e, "wave_lambda_over_L", "environment", default=1.0,
                                     positive=True),
@@ -229,6 +231,11 @@ def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = No
         ramp_time=r.number(e, "ramp_time", "environment", default=0.0, nonnegative=True),
         ramp_directions=r.boolean(e, "ramp_directions", "environment", False))
 
+
+def _simulation_spec(r: FieldReader, data: dict) -> SimulationSpec:
+    """``[simulation]`` (optional): duration, communication and line steps, coupling order,
+    output and shape intervals, the 2-D line mode of thesis 4.5; checked by
+    :func:`_check_simulation` (this module's docstring)."""
     s = r.table(data, "simulation", _SIM, required=False) or {}
     dt = r.number(s, "dt", "simulation", default=0.01, positive=True)
     coupling = r.string(s, "coupling", "simulation", "gauss-seidel")
@@ -244,7 +251,13 @@ def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = No
                                 positive=True),
         lines_2d=r.boolean(s, "lines_2d", "simulation", False))
     _check_simulation(sim, r)
+    return sim
 
+
+def _line_specs(r: FieldReader, data: dict, base: Path) -> list[LineSpec]:
+    """``[[lines]]`` (required, non-empty): unique names (default ``line<i>``), line files
+    (default the shipped ``table51``), fairleads in hull coordinates, optional bearing and
+    pretension overriding the line file's [pretension] (this module's docstring)."""
     raw_lines = data.get("lines")
     if not isinstance(raw_lines, list) or not raw_lines:
         raise r.fail("lines", raw_lines, "must be a non-empty array of tables [[lines]]")
@@ -259,17 +272,37 @@ def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = No
         if lname in names:
             raise r.fail(f"{p}.name", lname, "line names must be unique")
         names.add(lname)
-        fl = ln.get("fairlead")
-        if (not isinstance(fl, list) or len(fl) != 3
-                or not all(isinstance(c, int | float) and not isinstance(c, bool)
-                           and math.isfinite(c) for c in fl)):
-            raise r.fail(f"{p}.fairlead", fl, "must be [x, y, z] in hull coordinates (m)")
+        fairlead = _hull_fairlead(r, ln, p)
         lines.append(LineSpec(
             name=lname, file=_resolve(r, f"{p}.file", r.string(ln, "file", p, "table51"), base,
                                       "lines"),
-            fairlead_hull=tuple(float(c) for c in fl),
+            fairlead_hull=fairlead,
             bearing_deg=r.number(ln, "bearing_deg", p, default=None),
             pretension=r.number(ln, "pretension", p, default=None, positive=True)))
+    return lines
+
+
+def _hull_fairlead(r: FieldReader, ln: dict, p: str) -> tuple[float, float, float]:
+    """``fairlead`` of the ``[[lines]]`` table at ``p``: [x, y, z] in hull coordinates (x from
+    midship forward, y from the centreline to port, z from the waterline up; docs/cases.md)."""
+    fl = ln.get("fairlead")
+    if (not isinstance(fl, list) or len(fl) != 3
+            or not all(isinstance(c, int | float) and not isinstance(c, bool)
+                       and math.isfinite(c) for c in fl)):
+        raise r.fail(f"{p}.fairlead", fl, "must be [x, y, z] in hull coordinates (m)")
+    return tuple(float(c) for c in fl)
+
+
+def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = None) -> Case:
+    """Validate a parsed case file (see :func:`load_case`; schema: this module's docstring)."""
+    r = FieldReader(source)
+    base = Path(base) if base is not None else Path.cwd()
+    r.no_unknown(data, _TOP, "")
+    name = r.string(data, "name", "") or Path(source).stem
+    vessel = _vessel_spec(r, data, base)
+    env = _environment_spec(r, data)
+    sim = _simulation_spec(r, data)
+    lines = _line_specs(r, data, base)
     if len(lines) > 12:
         raise r.fail("lines", f"{len(lines)} lines", "the vessel FMU takes at most 12")
     return Case(name=name, vessel=vessel, environment=env, simulation=sim, lines=tuple(lines),

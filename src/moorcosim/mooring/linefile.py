@@ -11,6 +11,7 @@ what is allowed.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -193,54 +194,80 @@ def line_from_dict(data: dict, *, source: str = "<dict>",
     r.no_unknown(data, _TOP_KEYS, "")
     depth = r.number(data, "depth", "", positive=True)
     rho_w = r.number(data, "water_density", "", default=RHO_WATER, positive=True)
+    segments = _segments(r, data)
+    joints = _joints(r, data, len(segments))
+    anchor = _anchor(r, data, depth)
+    soil = _soil(r, data)
+    fair = _fairlead(r, data, fairlead)
+    pre = _pretension(r, data, anchor)
+    solver = _solver(r, data)
+    line = LineDefinition(depth=depth, anchor=anchor, soil=soil, segments=tuple(segments),
+                          joints=tuple(joints), fairlead=fair, pretension=pre, solver=solver,
+                          water_density=rho_w, name=r.string(data, "name", ""), source=source)
+    _check_geometry(line)
+    return line
 
-    # segments
-    segs_raw = data.get("segments")
-    if not isinstance(segs_raw, list) or not segs_raw:
-        raise r.fail("segments", segs_raw, "must be a non-empty array of tables [[segments]]")
-    segments = []
-    for i, s in enumerate(segs_raw, start=1):
-        p = f"segments[{i}]"
-        if not isinstance(s, dict):
-            raise r.fail(p, s, "must be a table")
-        r.no_unknown(s, _SEGMENT_KEYS, p)
-        length = r.number(s, "length", p, positive=True)
-        mpl = r.number(s, "mass_per_length", p, positive=True)
-        diam = r.number(s, "diameter", p, positive=True)
-        elements = r.integer(s, "elements", p, minimum=1)
-        dens = r.number(s, "density", p, default=RHO_STEEL, positive=True)
-        area = math.pi * diam**2 / 4.0
-        if "EA" in s and "E" in s:
-            raise r.fail(f"{p}.E", s["E"], "give either EA or E, not both")
-        if "EA" in s:
-            EA = r.number(s, "EA", p, positive=True)
-        elif "E" in s:
-            EA = r.number(s, "E", p, positive=True) * area
-        else:
-            raise r.fail(f"{p}.EA", None, "is required (or E in Pa, with area pi*diameter^2/4)")
-        coeffs = {c: r.number(s, c, p, default=d, nonnegative=True)
-                  for c, d in (("Cdn", DEFAULT_CDN), ("Cdt", DEFAULT_CDT),
-                               ("Can", DEFAULT_CAN), ("Cat", DEFAULT_CAT))}
-        segments.append(Segment(length=length, mass_per_length=mpl, diameter=diam, EA=EA,
-                                elements=elements, density=dens, name=r.string(s, "name", p),
-                                **coeffs))
 
-    # joints
-    joints_raw = data.get("joints", [])
-    if not isinstance(joints_raw, list):
-        raise r.fail("joints", joints_raw, "must be an array of tables [[joints]]")
+def _table_array(r: FieldReader, data: dict, key: str, allowed: set[str], required: bool
+                 ) -> Iterator[tuple[str, dict]]:
+    """The tables of the array of tables ``[[key]]``, each with its path ``key[i]`` (1-based).
+
+    Serves ``[[segments]]`` (required, non-empty) and ``[[joints]]`` (optional) of
+    docs/mooring.md section 1. A generator: each table is checked (a table, no unknown keys)
+    only when the caller reaches it, so the first error in file order is the one raised.
+    """
+    raw = data.get(key, None if required else [])
+    if not isinstance(raw, list) or (required and not raw):
+        what = "a non-empty array" if required else "an array"
+        raise r.fail(key, raw, f"must be {what} of tables [[{key}]]")
+    for i, table in enumerate(raw, start=1):
+        p = f"{key}[{i}]"
+        if not isinstance(table, dict):
+            raise r.fail(p, table, "must be a table")
+        r.no_unknown(table, allowed, p)
+        yield p, table
+
+
+def _segments(r: FieldReader, data: dict) -> list[Segment]:
+    """``[[segments]]``, listed from the anchor up to the fairlead (docs/mooring.md section 1)."""
+    return [_segment(r, s, p) for p, s in _table_array(r, data, "segments", _SEGMENT_KEYS, True)]
+
+
+def _segment(r: FieldReader, s: dict, p: str) -> Segment:
+    """One ``[[segments]]`` table at path ``p``: EA directly, or E (Pa) times the nominal area
+    pi*D^2/4; drag and added-mass coefficients default to thesis 3.5.1 (Nakajima et al.)."""
+    length = r.number(s, "length", p, positive=True)
+    mpl = r.number(s, "mass_per_length", p, positive=True)
+    diam = r.number(s, "diameter", p, positive=True)
+    elements = r.integer(s, "elements", p, minimum=1)
+    dens = r.number(s, "density", p, default=RHO_STEEL, positive=True)
+    area = math.pi * diam**2 / 4.0
+    if "EA" in s and "E" in s:
+        raise r.fail(f"{p}.E", s["E"], "give either EA or E, not both")
+    if "EA" in s:
+        EA = r.number(s, "EA", p, positive=True)
+    elif "E" in s:
+        EA = r.number(s, "E", p, positive=True) * area
+    else:
+        raise r.fail(f"{p}.EA", None, "is required (or E in Pa, with area pi*diameter^2/4)")
+    coeffs = {c: r.number(s, c, p, default=d, nonnegative=True)
+              for c, d in (("Cdn", DEFAULT_CDN), ("Cdt", DEFAULT_CDT),
+                           ("Can", DEFAULT_CAN), ("Cat", DEFAULT_CAT))}
+    return Segment(length=length, mass_per_length=mpl, diameter=diam, EA=EA,
+                   elements=elements, density=dens, name=r.string(s, "name", p), **coeffs)
+
+
+def _joints(r: FieldReader, data: dict, n_segments: int) -> list[Joint]:
+    """``[[joints]]`` (optional): clump weights and buoys between two segments, at most one per
+    joint, sorted by ``after_segment`` (docs/mooring.md section 1)."""
     joints = []
     seen = set()
-    for i, jt in enumerate(joints_raw, start=1):
-        p = f"joints[{i}]"
-        if not isinstance(jt, dict):
-            raise r.fail(p, jt, "must be a table")
-        r.no_unknown(jt, _JOINT_KEYS, p)
+    for p, jt in _table_array(r, data, "joints", _JOINT_KEYS, False):
         after = r.integer(jt, "after_segment", p)
-        if not 1 <= after <= len(segments) - 1:
+        if not 1 <= after <= n_segments - 1:
             raise r.fail(f"{p}.after_segment", after,
-                         f"must name a joint between two segments: 1 to {len(segments) - 1}"
-                         if len(segments) > 1 else "a single-segment line has no joints")
+                         f"must name a joint between two segments: 1 to {n_segments - 1}"
+                         if n_segments > 1 else "a single-segment line has no joints")
         if after in seen:
             raise r.fail(f"{p}.after_segment", after, "each joint may be given once")
         seen.add(after)
@@ -250,8 +277,12 @@ def line_from_dict(data: dict, *, source: str = "<dict>",
                             Ca=r.number(jt, "Ca", p, default=1.0, nonnegative=True),
                             CdA=r.number(jt, "CdA", p, default=0.0, nonnegative=True)))
     joints.sort(key=lambda j: j.after_segment)
+    return joints
 
-    # anchor
+
+def _anchor(r: FieldReader, data: dict, depth: float) -> Anchor:
+    """``[anchor]`` (required): x and y both or neither (then [pretension] places it), z if
+    given on the seabed; drag, added mass and damping of eq. 3.48 (docs/mooring.md section 1)."""
     a = r.table(data, "anchor", _ANCHOR_KEYS, required=True)
     ax = r.number(a, "x", "anchor", default=None)
     ay = r.number(a, "y", "anchor", default=None)
@@ -264,67 +295,73 @@ def line_from_dict(data: dict, *, source: str = "<dict>",
             where = "above" if az > -depth else "below"
             raise r.fail("anchor.z", az, f"the anchor is {where} the seabed: must equal "
                                          f"-depth = {-depth}")
-    anchor = Anchor(x=ax, y=ay, mass=r.number(a, "mass", "anchor", positive=True),
-                    fixed=r.boolean(a, "fixed", "anchor", True),
-                    added_mass=r.number(a, "added_mass", "anchor", default=None,
-                                        nonnegative=True),
-                    damping=r.number(a, "damping", "anchor", default=0.0, nonnegative=True))
+    return Anchor(x=ax, y=ay, mass=r.number(a, "mass", "anchor", positive=True),
+                  fixed=r.boolean(a, "fixed", "anchor", True),
+                  added_mass=r.number(a, "added_mass", "anchor", default=None,
+                                      nonnegative=True),
+                  damping=r.number(a, "damping", "anchor", default=0.0, nonnegative=True))
 
-    # seabed
+
+def _soil(r: FieldReader, data: dict) -> Soil:
+    """``[seabed]`` (optional): a named soil of Table 3.1 (default sand) or custom lambda_a and
+    lambda_c, and the friction velocity (docs/mooring.md sections 1 and 5)."""
     sb = r.table(data, "seabed", _SEABED_KEYS, required=False) or {}
     vf = r.number(sb, "friction_velocity", "seabed", default=1.0, positive=True)
-    if "soil" in sb:
-        name = r.string(sb, "soil", "seabed")
-        if name not in SOILS:
-            raise r.fail("seabed.soil", name, f"unknown soil; allowed: {', '.join(SOILS)}, or "
-                                              "give lambda_a and lambda_c")
-        if "lambda_a" in sb or "lambda_c" in sb:
-            raise r.fail("seabed.soil", name, "give either soil or lambda_a/lambda_c, not both")
-        base = SOILS[name]
-        soil = Soil(name, base.lambda_a, base.lambda_c, vf)
-    elif "lambda_a" in sb or "lambda_c" in sb:
-        soil = Soil("custom", r.number(sb, "lambda_a", "seabed", nonnegative=True),
+    custom = "lambda_a" in sb or "lambda_c" in sb
+    if custom and "soil" not in sb:
+        return Soil("custom", r.number(sb, "lambda_a", "seabed", nonnegative=True),
                     r.number(sb, "lambda_c", "seabed", nonnegative=True), vf)
-    else:
-        base = SOILS["sand"]
-        soil = Soil("sand", base.lambda_a, base.lambda_c, vf)
+    name = r.string(sb, "soil", "seabed", "sand")
+    if name not in SOILS:
+        raise r.fail("seabed.soil", name, f"unknown soil; allowed: {', '.join(SOILS)}, or "
+                                          "give lambda_a and lambda_c")
+    if custom:
+        raise r.fail("seabed.soil", name, "give either soil or lambda_a/lambda_c, not both")
+    base = SOILS[name]
+    return Soil(name, base.lambda_a, base.lambda_c, vf)
 
-    # fairlead
+
+def _fairlead(r: FieldReader, data: dict, override: tuple[float, float, float] | None
+              ) -> tuple[float, float, float] | None:
+    """``[fairlead]`` (optional), replaced by ``override`` when given (the FMU's fairlead input
+    start values); docs/mooring.md section 1. Its range is checked by :func:`_check_geometry`."""
     fl = r.table(data, "fairlead", _FAIRLEAD_KEYS, required=False)
     fair = None
     if fl is not None:
         fair = tuple(r.number(fl, k, "fairlead") for k in ("x", "y", "z"))
-    if fairlead is not None:
-        fair = tuple(float(v) for v in fairlead)
+    if override is not None:
+        fair = tuple(float(v) for v in override)
         for k, v in zip("xyz", fair, strict=True):
             if not math.isfinite(v):
                 raise r.fail(f"fairlead.{k}", v, "must be finite")
+    return fair
 
-    # pretension
+
+def _pretension(r: FieldReader, data: dict, anchor: Anchor) -> Pretension | None:
+    """``[pretension]`` (optional): exactly one of it and anchor x/y places the anchor
+    (docs/mooring.md section 1)."""
     pt = r.table(data, "pretension", _PRETENSION_KEYS, required=False)
-    pre = None
-    if pt is not None:
-        pre = Pretension(horizontal=r.number(pt, "horizontal", "pretension", positive=True),
-                         bearing_deg=r.number(pt, "bearing_deg", "pretension"))
-        if ax is not None:
-            raise r.fail("pretension", pt, "give either anchor x/y or [pretension], not both")
-    elif ax is None:
-        raise r.fail("anchor.x", None, "is required unless [pretension] is given")
+    if pt is None:
+        if anchor.x is None:
+            raise r.fail("anchor.x", None, "is required unless [pretension] is given")
+        return None
+    pre = Pretension(horizontal=r.number(pt, "horizontal", "pretension", positive=True),
+                     bearing_deg=r.number(pt, "bearing_deg", "pretension"))
+    if anchor.x is not None:
+        raise r.fail("pretension", pt, "give either anchor x/y or [pretension], not both")
+    return pre
 
-    # solver
+
+def _solver(r: FieldReader, data: dict) -> Solver:
+    """``[solver]`` (optional): the constraint tolerance of eq. 3.39, the fixed-point tolerance,
+    the Newton iteration limit and compression (docs/mooring.md section 1)."""
     so = r.table(data, "solver", _SOLVER_KEYS, required=False) or {}
-    solver = Solver(tolerance=r.number(so, "tolerance", "solver", default=1e-9, positive=True),
-                    position_tolerance=r.number(so, "position_tolerance", "solver",
-                                                default=1e-4, positive=True),
-                    max_iterations=r.integer(so, "max_iterations", "solver", default=60,
-                                             minimum=2),
-                    allow_compression=r.boolean(so, "allow_compression", "solver", False))
-
-    line = LineDefinition(depth=depth, anchor=anchor, soil=soil, segments=tuple(segments),
-                          joints=tuple(joints), fairlead=fair, pretension=pre, solver=solver,
-                          water_density=rho_w, name=r.string(data, "name", ""), source=source)
-    _check_geometry(line)
-    return line
+    return Solver(tolerance=r.number(so, "tolerance", "solver", default=1e-9, positive=True),
+                  position_tolerance=r.number(so, "position_tolerance", "solver",
+                                              default=1e-4, positive=True),
+                  max_iterations=r.integer(so, "max_iterations", "solver", default=60,
+                                           minimum=2),
+                  allow_compression=r.boolean(so, "allow_compression", "solver", False))
 
 
 def _check_geometry(line: LineDefinition) -> None:

@@ -142,10 +142,42 @@ def vessel_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | Non
     """Validate a parsed vessel file (see :func:`load_vessel`)."""
     r = FieldReader(source)
     r.no_unknown(data, _TOP, "")
+    rho_w, rho_a = _fluid(r, data)
+    L_oa, L_pp, B, d, Cb, KG, x_G = _particulars(r, data)
+    mass, k_xx, k_yy, k_zz = _mass(r, data, default=rho_w * Cb * L_pp * B * d)
+    method, given = _added_mass(r, data, (L_pp, B, d, Cb), mass, rho_w)
+    X_uu, kijima, muto, mnotes = _hull(r, data, (L_pp, B, d, Cb))
+    wv = _wind(r, data)
+    fuj = fujiwara_coefficients(L_oa, B, **wv)
+    table_file, damping = _seakeeping(r, data, base_dir)
+    return VesselDefinition(
+        name=r.string(data, "name", "", "vessel"), L_oa=L_oa, L_pp=L_pp, B=B, d=d, Cb=Cb, KG=KG,
+        x_G=x_G, mass=mass, k_xx=k_xx, k_yy=k_yy, k_zz=k_zz, added_mass_method=method,
+        m_x=given["m_x"], m_y=given["m_y"], i_zz=given["i_zz"], X_uu=X_uu, kijima=kijima,
+        muto=muto, muto_notes=tuple(mnotes), fujiwara=fuj, table_file=table_file,
+        damping_ratio=damping, rho_water=rho_w, rho_air=rho_a, source=source, **wv)
+
+
+def _choice(r: FieldReader, table: dict, key: str, prefix: str, default: str,
+            allowed: tuple[str, ...]) -> str:
+    """A string key restricted to ``allowed``: ``added_mass.method`` and ``hull.muto.method``."""
+    value = r.string(table, key, prefix, default)
+    if value not in allowed:
+        raise r.fail(f"{prefix}.{key}", value, f"allowed: {', '.join(allowed)}")
+    return value
+
+
+def _fluid(r: FieldReader, data: dict) -> tuple[float, float]:
+    """``[fluid]`` (optional): rho_water and rho_air (kg/m3); docs/vessel.md section 2."""
     fl = r.table(data, "fluid", _FLUID, required=False) or {}
     rho_w = r.number(fl, "rho_water", "fluid", default=RHO_WATER, positive=True)
     rho_a = r.number(fl, "rho_air", "fluid", default=RHO_AIR, positive=True)
+    return rho_w, rho_a
 
+
+def _particulars(r: FieldReader, data: dict) -> tuple[float, ...]:
+    """``[particulars]``: L_oa, L_pp, B, d, Cb, KG (above the keel) and x_G (G forward of
+    midship, the thesis's MG of eq. 2.120), in that order; docs/vessel.md section 2."""
     p = r.table(data, "particulars", _PART, required=True)
     L_oa, L_pp, B, d = (r.number(p, k, "particulars", positive=True)
                         for k in ("L_oa", "L_pp", "B", "d"))
@@ -156,15 +188,26 @@ def vessel_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | Non
     x_G = r.number(p, "x_G", "particulars", default=0.0)
     if L_oa < L_pp:
         raise r.fail("particulars.L_oa", L_oa, f"must be >= L_pp = {L_pp}")
+    return L_oa, L_pp, B, d, Cb, KG, x_G
 
+
+def _mass(r: FieldReader, data: dict, default: float) -> tuple[float, float, float, float]:
+    """``[mass]``: mass (``default`` rho_water Cb L_pp B d) and the radii of gyration k_xx,
+    k_yy, k_zz about G; docs/vessel.md section 2."""
     m = r.table(data, "mass", _MASS, required=True)
-    mass = r.number(m, "mass", "mass", default=rho_w * Cb * L_pp * B * d, positive=True)
+    mass = r.number(m, "mass", "mass", default=default, positive=True)
     k_xx, k_yy, k_zz = (r.number(m, k, "mass", positive=True) for k in ("k_xx", "k_yy", "k_zz"))
+    return mass, k_xx, k_yy, k_zz
 
+
+def _added_mass(r: FieldReader, data: dict, dims: tuple[float, float, float, float],
+                mass: float, rho_w: float) -> tuple[str, dict[str, float | None]]:
+    """``[added_mass]`` (optional): the method and m_x, m_y, i_zz, which are given with
+    "values", from Motora (surge) and Clarke 1983 (sway, yaw) with "clarke1983", and None
+    until the tables resolve them with "table"; ``dims`` is (L_pp, B, d, Cb).
+    docs/vessel.md section 2."""
     am = r.table(data, "added_mass", _ADDED, required=False) or {}
-    method = r.string(am, "method", "added_mass", "clarke1983")
-    if method not in ADDED_MASS_METHODS:
-        raise r.fail("added_mass.method", method, f"allowed: {', '.join(ADDED_MASS_METHODS)}")
+    method = _choice(r, am, "method", "added_mass", "clarke1983", ADDED_MASS_METHODS)
     given = {k: r.number(am, k, "added_mass", default=None, nonnegative=True)
              for k in ("m_x", "m_y", "i_zz")}
     if method == "values":
@@ -175,32 +218,53 @@ def vessel_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | Non
         k = next(k for k, v in given.items() if v is not None)
         raise r.fail(f"added_mass.{k}", given[k], "only allowed with method = 'values'")
     if method == "clarke1983":
+        L_pp, B, d, Cb = dims
         my, izz = clarke_sway_yaw(L_pp, B, d, Cb, rho_w)
         given = {"m_x": motora_surge(mass, L_pp, mass / rho_w), "m_y": my, "i_zz": izz}
+    return method, given
 
+
+def _hull(r: FieldReader, data: dict, dims: tuple[float, float, float, float]
+          ) -> tuple[float, tuple[float, ...], np.ndarray, list[str]]:
+    """``[hull]``: X_uu of eq. 2.106 (<= 0), the twelve Kijima derivatives of eq. 2.107
+    (Table 3.5) and the Muto nodes (:func:`_muto`); ``dims`` is (L_pp, B, d, Cb).
+    docs/vessel.md sections 2 and 3.1."""
     h = r.table(data, "hull", _HULL, required=True)
     X_uu = r.number(h, "X_uu", "hull")
     if X_uu > 0.0:
         raise r.fail("hull.X_uu", X_uu, "must be <= 0 (a resistance)")
     kj = r.table(h, "kijima", set(KIJIMA_KEYS), required=True)
     kijima = tuple(r.number(kj, k, "hull.kijima") for k in KIJIMA_KEYS)
+    muto, mnotes = _muto(r, h, dims, kijima)
+    return X_uu, kijima, muto, mnotes
+
+
+def _muto(r: FieldReader, h: dict, dims: tuple[float, float, float, float],
+          kijima: tuple[float, ...]) -> tuple[np.ndarray, list[str]]:
+    """``[hull.muto]`` (optional): the nodes seeded from Kijima and repaired (the default), or
+    given as ``nodes`` (:func:`_muto_table`) with method "nodes"; docs/vessel.md section 3.1."""
     mu = r.table(h, "muto", _MUTO, required=False) or {}
-    mmethod = r.string(mu, "method", "hull.muto", "seed-repaired")
-    if mmethod not in MUTO_METHODS:
-        raise r.fail("hull.muto.method", mmethod, f"allowed: {', '.join(MUTO_METHODS)}")
+    mmethod = _choice(r, mu, "method", "hull.muto", "seed-repaired", MUTO_METHODS)
     if mmethod == "seed-repaired":
         if "nodes" in mu:
             raise r.fail("hull.muto.nodes", mu["nodes"], "only allowed with method = 'nodes'")
-        muto, mnotes = muto_nodes(L_pp, B, d, Cb, np.array(kijima))
-    else:
-        muto = _muto_table(r, mu)
-        mnotes = ["Muto nodes given explicitly in the vessel file"]
+        L_pp, B, d, Cb = dims
+        return muto_nodes(L_pp, B, d, Cb, np.array(kijima))
+    return _muto_table(r, mu), ["Muto nodes given explicitly in the vessel file"]
 
+
+def _wind(r: FieldReader, data: dict) -> dict[str, float]:
+    """``[wind]``: A_T, A_L, A_OD (m2), C, C_BR, H_BR, H_C (m) of Table 3.4, for the Fujiwara
+    coefficients (eq. 2.117-2.124); docs/vessel.md sections 2 and 3.2."""
     w = r.table(data, "wind", _WIND, required=True)
-    wv = {k: r.number(w, k, "wind", positive=k in ("A_T", "A_L", "A_OD", "H_BR", "H_C"))
-          for k in ("A_T", "A_L", "A_OD", "C", "C_BR", "H_BR", "H_C")}
-    fuj = fujiwara_coefficients(L_oa, B, **wv)
+    return {k: r.number(w, k, "wind", positive=k in ("A_T", "A_L", "A_OD", "H_BR", "H_C"))
+            for k in ("A_T", "A_L", "A_OD", "C", "C_BR", "H_BR", "H_C")}
 
+
+def _seakeeping(r: FieldReader, data: dict, base_dir: Path | None
+                ) -> tuple[Path | None, tuple[float, ...]]:
+    """``[seakeeping]`` (optional): the table file (relative to ``base_dir``, the vessel file's
+    folder) and the extra linear damping ratios (heave, roll, pitch); docs/vessel.md 2 and 4."""
     sk = r.table(data, "seakeeping", _SEAKEEPING, required=False) or {}
     tf = r.string(sk, "table_file", "seakeeping", "")
     table_file = None
@@ -211,13 +275,7 @@ def vessel_from_dict(data: dict, *, source: str = "<dict>", base_dir: Path | Non
     dr = r.table(sk, "damping_ratio", _DAMPING, required=False) or {}
     damping = tuple(r.number(dr, k, "seakeeping.damping_ratio", default=0.0, nonnegative=True)
                     for k in ("heave", "roll", "pitch"))
-
-    return VesselDefinition(
-        name=r.string(data, "name", "", "vessel"), L_oa=L_oa, L_pp=L_pp, B=B, d=d, Cb=Cb, KG=KG,
-        x_G=x_G, mass=mass, k_xx=k_xx, k_yy=k_yy, k_zz=k_zz, added_mass_method=method,
-        m_x=given["m_x"], m_y=given["m_y"], i_zz=given["i_zz"], X_uu=X_uu, kijima=kijima,
-        muto=muto, muto_notes=tuple(mnotes), fujiwara=fuj, table_file=table_file,
-        damping_ratio=damping, rho_water=rho_w, rho_air=rho_a, source=source, **wv)
+    return table_file, damping
 
 
 def _muto_table(r: FieldReader, mu: dict) -> np.ndarray:
