@@ -185,22 +185,153 @@ def _client(workers: int | None, scheduler: str | None):
     return Client(cluster), cluster
 
 
-def _reconcile(result: SweepResult, rows: dict, names, by_name: dict, out: Path, plots: bool,
-               started_at: float) -> None:
-    """After an interruption (or a lost scheduler) the truth is on disk: a case whose record
-    was written (its result may have died with a worker, or it finished while the cluster
-    closed) is complete."""
-    for name in names:
-        if name in result.ran:
+def _row(sc: SweepCase, rec: dict, ran: bool) -> dict:
+    """The table row of a case from its record (status, message and summary)."""
+    return make_row(sc, sc.name, rec["status"], rec["message"], rec.get("summary") or {},
+                    ran=ran)
+
+
+def _not_run(sc: SweepCase, message: str) -> dict:
+    """The table row of a case not run (yet), saying why."""
+    return make_row(sc, sc.name, "not run", message, {}, ran=False)
+
+
+def plan_cases(sweep: Sweep, out: Path, plots: bool, rerun: bool = False
+               ) -> list[tuple[SweepCase, dict | None]]:
+    """Each case of ``sweep`` with the record of its complete run in ``out`` (None: the case
+    is to run; with ``rerun`` every case is)."""
+    return [(sc, None if rerun else complete_record(out / sc.name, sc, plots))
+            for sc in sweep.cases]
+
+
+@dataclass
+class _Run:
+    """One call of ``run_sweep``: the sweep, its results folder, the table's rows so far (by
+    case name) and the result."""
+    sweep: Sweep
+    out: Path
+    plots: bool
+    start: float  # time.monotonic() at the start
+    started_at: float  # time.time() at the start
+    rows: dict[str, dict] = field(default_factory=dict)
+    result: SweepResult = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.result = SweepResult(self.out, [])
+
+    def plan(self, rerun: bool) -> list[SweepCase]:
+        """The cases to run; a row for every case (the complete ones are skipped)."""
+        todo: list[SweepCase] = []
+        for sc, rec in plan_cases(self.sweep, self.out, self.plots, rerun):
+            if rec is None:
+                todo.append(sc)
+                self.rows[sc.name] = _not_run(sc, "not run yet")
+            else:
+                self.result.skipped.append(sc.name)
+                self.rows[sc.name] = _row(sc, rec, ran=False)
+        return todo
+
+    def write(self, final: bool) -> None:
+        """sweep.csv, sweep.nc and the index of the rows so far; ``final``: also the sweep's
+        plots (unless they are off or the sweep was interrupted)."""
+        sweep, result = self.sweep, self.result
+        ordered = [self.rows[sc.name] for sc in sweep.cases]
+        result.rows = ordered
+        result.wall_time_s = time.monotonic() - self.start
+        write_tables(self.out, ordered, sweep.cases, sweep.axes)
+        extra = {"wall_time_s": result.wall_time_s, "ran": result.ran,
+                 "skipped": result.skipped, "interrupted": result.interrupted,
+                 "hashes": {sc.name: sc.hash for sc in sweep.cases}}
+        write_index(self.out, sweep, ordered, extra)
+        if final and self.plots and not result.interrupted:
+            plot_sweep(self.out, ordered, sweep.cases)
+
+    def reconcile(self, cases) -> None:
+        """After an interruption (or a lost scheduler) the truth is on disk: a case whose
+        record was written (its result may have died with a worker, or it finished while the
+        cluster closed) is complete."""
+        for sc in cases:
+            if sc.name in self.result.ran:
+                continue
+            rec = complete_record(self.out / sc.name, sc, self.plots)
+            if rec is not None and rec.get("started", 0.0) >= self.started_at:
+                self.result.ran.append(sc.name)
+                self.rows[sc.name] = _row(sc, rec, ran=True)
+            else:
+                self.rows[sc.name] = _not_run(sc, "the sweep stopped before this case finished")
+
+
+def _submit(run: _Run, client, todo: list[SweepCase], fmu_cache: str | Path | None,
+            futures: dict) -> None:
+    """Submit a task per case into ``futures`` (future -> case), the longest first (they
+    reach the scheduler in this order): fewer idle workers at the end."""
+    for sc in sorted(todo, key=_cost, reverse=True):
+        task = CaseTask(sc.name, str((run.out / sc.name).resolve()), sc.data, sc.hash,
+                        run.sweep.mode, run.plots, str(fmu_cache) if fmu_cache else None)
+        fut = client.submit(run_case_task, task, pure=False, priority=_cost(sc),
+                            key=f"moorcosim-case-{sc.name}-{os.urandom(4).hex()}")
+        futures[fut] = sc
+
+
+def _gather(run: _Run, client, futures: dict, bar: SweepProgress) -> None:
+    """Record each case as its task ends (a task that raised is a failed case) and write the
+    table and index after each batch."""
+    from distributed import wait
+
+    pending = set(futures)
+    failed = 0
+    bar.update(0, 0, len(client.nthreads()), force=True)
+    while pending:
+        try:
+            done, pending = wait(pending, timeout=1.0, return_when="FIRST_COMPLETED")
+        except TimeoutError:
+            bar.update(len(run.result.ran), failed, len(client.nthreads()))
             continue
-        rec = complete_record(out / name, by_name[name], plots)
-        if rec is not None and rec.get("started", 0.0) >= started_at:
-            result.ran.append(name)
-            rows[name] = make_row(by_name[name], name, "completed", rec["message"],
-                                  rec["summary"], ran=True)
-        else:
-            rows[name] = make_row(by_name[name], name, "not run",
-                                  "the sweep stopped before this case finished", {}, ran=False)
+        for fut in done:
+            sc = futures[fut]
+            try:
+                rec = fut.result()
+            except Exception as exc:  # e.g. KilledWorker: the case took workers down
+                rec = {"status": "failed", "message": f"{type(exc).__name__}: {exc}",
+                       "summary": {}}
+            run.rows[sc.name] = _row(sc, rec, ran=True)
+            run.result.ran.append(sc.name)
+            failed += rec["status"] != "completed"
+            bar.update(len(run.result.ran), failed, force=True,
+                       last=f"{sc.name} {rec['status']}")
+        run.write(final=False)
+
+
+def _run_on_dask(run: _Run, todo: list[SweepCase], workers: int | None,
+                 scheduler: str | None, fmu_cache: str | Path | None,
+                 bar: SweepProgress) -> None:
+    """Run ``todo`` on a new LocalCluster or the given scheduler. Ctrl-C cancels the cases;
+    in any case the cluster is closed, the cases finished meanwhile are found on disk and
+    the table and index are written."""
+    client = cluster = None
+    futures: dict = {}
+    saved_path = list(sys.path)
+    try:
+        if not scheduler:
+            _drop_fmu_paths()  # for the cluster's life: its worker processes inherit sys.path
+        client, cluster = _client(workers, scheduler)
+        _submit(run, client, todo, fmu_cache, futures)
+        _gather(run, client, futures, bar)
+    except KeyboardInterrupt:
+        run.result.interrupted = True
+        for fut in futures:
+            fut.cancel()
+    finally:
+        bar.done()
+        with _no_sigint():  # a second Ctrl-C must not lose the table of what is done
+            if client is not None:
+                client.close()
+            if cluster is not None:
+                cluster.close()
+            sys.path[:] = saved_path
+            if len(run.result.ran) < len(futures):
+                run.reconcile(futures.values())
+            run.write(final=True)
 
 
 def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int | None = None,
@@ -213,96 +344,17 @@ def run_sweep(sweep: Sweep, out_dir: str | Path, workers: int | None = None,
     start, started_at = time.monotonic(), time.time()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    plots = sweep.plots if plots is None else plots
-    rows: dict[str, dict] = {}
-    result = SweepResult(out, [])
-    todo: list[SweepCase] = []
-    for sc in sweep.cases:
-        rec = None if rerun else complete_record(out / sc.name, sc, plots)
-        if rec is None:
-            todo.append(sc)
-            rows[sc.name] = make_row(sc, sc.name, "not run", "not run yet", {}, ran=False)
-        else:
-            result.skipped.append(sc.name)
-            rows[sc.name] = make_row(sc, sc.name, "completed", rec["message"], rec["summary"],
-                                     ran=False)
-    by_name = {sc.name: sc for sc in sweep.cases}
-
-    def write(final: bool) -> None:
-        ordered = [rows[sc.name] for sc in sweep.cases]
-        result.rows = ordered
-        result.wall_time_s = time.monotonic() - start
-        write_tables(out, ordered, sweep.cases, sweep.axes)
-        write_index(out, sweep, ordered, {"wall_time_s": result.wall_time_s,
-                                          "ran": result.ran, "skipped": result.skipped,
-                                          "interrupted": result.interrupted,
-                                          "hashes": {sc.name: sc.hash for sc in sweep.cases}})
-        if final and plots and not result.interrupted:
-            plot_sweep(out, ordered, sweep.cases)
-
-    bar = SweepProgress(len(sweep.cases), len(result.skipped), enabled=progress)
+    run = _Run(sweep, out, sweep.plots if plots is None else plots, start, started_at)
+    todo = run.plan(rerun)
+    bar = SweepProgress(len(sweep.cases), len(run.result.skipped), enabled=progress)
     if not todo:
         bar.update(0, 0, force=True, last="nothing to run")
-        write(final=True)
-        return result
+        run.write(final=True)
+        return run.result
     if sweep.mode == "fmu":  # build once here; each worker copies and extracts them once
         build_fmus(Path(fmu_cache) if fmu_cache else None)
-    client = cluster = None
-    futures: dict = {}
-    failed = 0
-    saved_path = list(sys.path)
-    try:
-        if not scheduler:
-            _drop_fmu_paths()  # for the cluster's life: its worker processes inherit sys.path
-        client, cluster = _client(workers, scheduler)
-        # the longest first (they reach the scheduler in this order): fewer idle workers at the end
-        for sc in sorted(todo, key=_cost, reverse=True):
-            task = CaseTask(sc.name, str((out / sc.name).resolve()), sc.data, sc.hash,
-                            sweep.mode, plots, str(fmu_cache) if fmu_cache else None)
-            fut = client.submit(run_case_task, task, pure=False, priority=_cost(sc),
-                                key=f"moorcosim-case-{sc.name}-{os.urandom(4).hex()}")
-            futures[fut] = sc.name
-        from distributed import wait
-
-        pending = set(futures)
-        bar.update(0, 0, len(client.nthreads()), force=True)
-        while pending:
-            try:
-                done, pending = wait(pending, timeout=1.0, return_when="FIRST_COMPLETED")
-            except TimeoutError:
-                bar.update(len(result.ran), failed, len(client.nthreads()))
-                continue
-            for fut in done:
-                name = futures[fut]
-                sc = by_name[name]
-                try:
-                    rec = fut.result()
-                except Exception as exc:  # e.g. KilledWorker: the case took workers down
-                    rec = {"status": "failed", "message": f"{type(exc).__name__}: {exc}",
-                           "summary": {}}
-                rows[name] = make_row(sc, name, rec["status"], rec["message"],
-                                      rec.get("summary") or {}, ran=True)
-                result.ran.append(name)
-                failed += rec["status"] != "completed"
-                bar.update(len(result.ran), failed, force=True,
-                           last=f"{name} {rec['status']}")
-            write(final=False)
-    except KeyboardInterrupt:
-        result.interrupted = True
-        for fut in futures:
-            fut.cancel()
-    finally:
-        bar.done()
-        with _no_sigint():  # a second Ctrl-C must not lose the table of what is done
-            if client is not None:
-                client.close()
-            if cluster is not None:
-                cluster.close()
-            sys.path[:] = saved_path
-            if len(result.ran) < len(futures):
-                _reconcile(result, rows, futures.values(), by_name, out, plots, started_at)
-            write(final=True)
-    return result
+    _run_on_dask(run, todo, workers, scheduler, fmu_cache, bar)
+    return run.result
 
 
 # ----------------------------------------------------------------------------------- CLI
@@ -351,8 +403,7 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("results") / sweep.name
     plots = False if args.no_plots else None
     if args.dry_run:
-        for sc in sweep.cases:
-            done = complete_record(out / sc.name, sc, sweep.plots if plots is None else plots)
+        for sc, done in plan_cases(sweep, out, sweep.plots if plots is None else plots):
             print(f"{sc.name:24s} {sc.group:10s} {'complete' if done else 'to run':9s} "
                   f"{sc.case.simulation.duration:8.0f} s {len(sc.case.lines):2d} lines")
         print(f"{len(sweep.cases)} cases, mode {sweep.mode}, results in {out}")

@@ -178,6 +178,7 @@ def _label(value: object) -> str:
 
 
 def _axes(table: dict, source: str) -> list[Axis]:
+    """The axes of ``[axes]``, in order: case keys with arrays of values, and named axes."""
     axes = []
     for key, value in _flatten(table).items():
         where = f"{source}: axes.{key}"
@@ -195,8 +196,7 @@ def _axes(table: dict, source: str) -> list[Axis]:
             overrides = []
             for vname, ov in value.items():
                 flat = _flatten(ov)
-                for k, v in flat.items():
-                    _split(k, f"{where}.{vname}.{k}", v)
+                _check_keys(flat, f"{where}.{vname}.")
                 overrides.append(flat)
             axes.append(Axis(key, tuple(value), tuple(overrides)))
         else:
@@ -207,6 +207,7 @@ def _axes(table: dict, source: str) -> list[Axis]:
 
 
 def _format(template: str, fields: dict[str, object], where: str) -> str:
+    """``template`` with its ``{field}``/``{field:spec}`` replaced from ``fields``."""
     def sub(m: re.Match) -> str:
         name, spec = m.group(1), (m.group(2) or ":")[1:]
         if name not in fields:
@@ -265,7 +266,25 @@ def case_hash(case: Case, mode: str) -> str:
 
 
 # -------------------------------------------------------------------------- loading
+@dataclass(frozen=True)
+class _Spec:
+    """A sweep file's fields, validated: what its cases are expanded and named from."""
+    source: str  # the sweep file, as errors name it
+    name: str
+    description: str
+    mode: str
+    plots: bool
+    files: list[Path]  # the case files (cases) or the one base case (base)
+    common: dict[str, object]  # [set], dotted keys
+    late: dict[str, object]  # the command line's overrides, dotted keys
+    axes: list[Axis]
+    name_format: str
+    group_format: str | None
+
+
 def _case_files(cases: object, base: Path, source: str) -> list[Path]:
+    """The files of ``cases`` (or ``base``): each file as given, each glob's matches in
+    natural order (not the sweep files that match it)."""
     if isinstance(cases, str):
         cases = [cases]
     if not isinstance(cases, list) or not cases or not all(isinstance(c, str) for c in cases):
@@ -302,17 +321,40 @@ def resolve(data: dict, source: str, base: Path) -> tuple[dict, Case]:
     return data, case
 
 
-def load_sweep(path: str | Path, overrides: dict[str, object] | None = None,
-               mode: str | None = None) -> Sweep:
-    """Read a sweep file and expand it into validated cases. ``overrides`` (dotted case keys,
-    e.g. from ``--set``/``--duration``) apply last; ``mode`` replaces the file's."""
-    path = Path(path)
-    source = str(path)
+def _read(path: Path) -> dict:
+    """The sweep file, parsed."""
     try:
         text = path.read_text()
     except OSError as exc:
-        raise InputError("sweep", source, f"cannot be read: {exc.strerror}") from exc
-    data = parse_text(text, source)
+        raise InputError("sweep", str(path), f"cannot be read: {exc.strerror}") from exc
+    return parse_text(text, str(path))
+
+
+def _check_keys(table: dict[str, object], prefix: str) -> None:
+    """Check that every key of ``table`` is a case key; errors name ``prefix`` + the key."""
+    for k, v in table.items():
+        _split(k, f"{prefix}{k}", v)
+
+
+def _apply_keys(data: dict, table: dict[str, object], prefix: str) -> None:
+    """Apply every case key of ``table`` to the parsed case ``data`` (see ``apply``)."""
+    for k, v in table.items():
+        apply(data, k, v, f"{prefix}{k}")
+
+
+def _table(data: dict, key: str, source: str, what: str) -> dict:
+    """The table ``data[key]`` (empty if not given); ``what`` says what it must be."""
+    value = data.get(key, {})
+    if not isinstance(value, dict):
+        raise InputError(f"{source}: {key}", value, what)
+    return value
+
+
+def _validate(data: dict, path: Path, overrides: dict[str, object] | None,
+              mode: str | None) -> _Spec:
+    """Check the sweep file's fields (allowed keys, types, mode, cases or base, [set], [axes])
+    and the command line's overrides; errors name the field, the value and what is allowed."""
+    source = str(path)
     for k in data:
         if k not in TOP_KEYS:
             raise InputError(f"{source}: {k}", data[k], "unknown key; allowed: "
@@ -320,7 +362,6 @@ def load_sweep(path: str | Path, overrides: dict[str, object] | None = None,
     for k in ("name", "description", "case_name", "group", "mode", "base"):
         if k in data and not isinstance(data[k], str):
             raise InputError(f"{source}: {k}", data[k], "must be a string")
-    name = data.get("name", path.stem)
     mode = mode or data.get("mode", "fmu")
     if mode not in MODES:
         raise InputError(f"{source}: mode", mode, f"must be one of {', '.join(MODES)}")
@@ -330,70 +371,99 @@ def load_sweep(path: str | Path, overrides: dict[str, object] | None = None,
     if ("cases" in data) == ("base" in data):
         raise InputError(f"{source}: cases", data.get("cases"),
                          "give either cases = [files or globs] or base = \"case file\"")
-    folder = path.parent
-    files = _case_files(data.get("cases", data.get("base")), folder, source)
-    common = data.get("set", {})
-    if not isinstance(common, dict):
-        raise InputError(f"{source}: set", common, "must be a table of case keys")
-    common = _flatten(common)
-    for k, v in common.items():
-        _split(k, f"{source}: set.{k}", v)
+    files = _case_files(data.get("cases", data.get("base")), path.parent, source)
+    common = _flatten(_table(data, "set", source, "must be a table of case keys"))
+    _check_keys(common, f"{source}: set.")
     late = dict(overrides or {})
-    for k, v in late.items():
-        _split(k, f"--set {k}", v)
-    axes_table = data.get("axes", {})
-    if not isinstance(axes_table, dict):
-        raise InputError(f"{source}: axes", axes_table, "must be a table of axes")
-    axes = _axes(axes_table, source)
-    name_format = data.get("case_name", "{case}-{n}" if axes else "{case}")
-    group_format = data.get("group")
+    _check_keys(late, "--set ")
+    axes = _axes(_table(data, "axes", source, "must be a table of axes"), source)
+    return _Spec(source, data.get("name", path.stem), data.get("description", ""), mode,
+                   plots, files, common, late, axes,
+                   data.get("case_name", "{case}-{n}" if axes else "{case}"), data.get("group"))
 
-    cases: list[SweepCase] = []
-    for file in files:
-        base_data = parse_text(file.read_text(), str(file))
-        base_name = base_data.get("name") or file.stem
-        combos = list(itertools.product(*[range(len(a.labels)) for a in axes])) or [()]
-        for n, combo in enumerate(combos, start=1):
-            case_data = copy.deepcopy(base_data)
-            for k, v in common.items():
-                apply(case_data, k, v, f"{source}: set.{k}")
-            labels: dict[str, str] = {}
-            for axis, i in zip(axes, combo, strict=True):
-                for k, v in axis.overrides[i].items():
-                    apply(case_data, k, v, f"{source}: axes.{axis.key} ({axis.labels[i]})")
-                labels[axis.key] = axis.labels[i]
-            fields: dict[str, object] = {"case": base_name, "n": n}
-            for axis, i in zip(axes, combo, strict=True):
-                fields[axis.key.split(".")[-1]] = axis.labels[i]
-                fields[axis.key] = axis.labels[i]
-            cname = _format(name_format, fields, f"{source}: case_name")
-            case_data["name"] = cname
-            if labels:
-                text = ", ".join(f"{k} = {v}" for k, v in labels.items())
-                case_data["description"] = (f"{base_data.get('description', '')} [sweep "
-                                            f"{name}: {text}]").strip()
-            for k, v in late.items():
-                apply(case_data, k, v, f"--set {k}")
-            where = f"{source}: case {cname} (from {file})"
-            resolved, case = resolve(case_data, where, file.parent)
-            group = (_format(group_format, {**fields, "name": cname}, f"{source}: group")
-                     if group_format else default_group(cname))
-            cases.append(SweepCase(cname, group, resolved, case, case_hash(case, mode),
-                                   str(file), labels))
+
+def _expand(spec: _Spec, file: Path) -> list[SweepCase]:
+    """The cases of one case file: one per point of the product of the axes, the first axis
+    slowest (the file alone without axes)."""
+    base_data = parse_text(file.read_text(), str(file))
+    combos = itertools.product(*[range(len(a.labels)) for a in spec.axes])
+    return [_make_case(spec, file, base_data, n, combo)
+            for n, combo in enumerate(combos, start=1)]
+
+
+def _make_case(spec: _Spec, file: Path, base_data: dict, n: int,
+               combo: tuple[int, ...]) -> SweepCase:
+    """Case ``n`` of ``file``: the case file, then [set], then the axes' values ``combo``
+    (an index per axis), named, then the command line's overrides; validated and hashed."""
+    data = copy.deepcopy(base_data)
+    _apply_keys(data, spec.common, f"{spec.source}: set.")
+    labels: dict[str, str] = {}
+    for axis, i in zip(spec.axes, combo, strict=True):
+        for k, v in axis.overrides[i].items():
+            apply(data, k, v, f"{spec.source}: axes.{axis.key} ({axis.labels[i]})")
+        labels[axis.key] = axis.labels[i]
+    fields = _name_fields(base_data.get("name") or file.stem, n, labels)
+    name = _format(spec.name_format, fields, f"{spec.source}: case_name")
+    data["name"] = name
+    if labels:
+        data["description"] = _description(base_data, spec.name, labels)
+    _apply_keys(data, spec.late, "--set ")
+    resolved, case = resolve(data, f"{spec.source}: case {name} (from {file})", file.parent)
+    group = _group(spec, fields, name)
+    return SweepCase(name, group, resolved, case, case_hash(case, spec.mode), str(file), labels)
+
+
+# --------------------------------------------------------------------------- naming
+def _name_fields(case: str, n: int, labels: dict[str, str]) -> dict[str, object]:
+    """The fields of ``case_name`` and ``group``: the base case's name, ``n`` (1-based
+    position in the product) and each axis's value by its full key and its last part."""
+    fields: dict[str, object] = {"case": case, "n": n}
+    for key, label in labels.items():
+        fields[key.split(".")[-1]] = label
+        fields[key] = label
+    return fields
+
+
+def _description(base_data: dict, sweep: str, labels: dict[str, str]) -> str:
+    """The base case's description with the sweep's name and the case's axis values."""
+    text = ", ".join(f"{k} = {v}" for k, v in labels.items())
+    return f"{base_data.get('description', '')} [sweep {sweep}: {text}]".strip()
+
+
+def _group(spec: _Spec, fields: dict[str, object], name: str) -> str:
+    """The case's group: the ``group`` field formatted (fields as ``case_name``'s, and
+    ``name``), or by default the case name without a trailing "-<number>"."""
+    if spec.group_format:
+        return _format(spec.group_format, {**fields, "name": name}, f"{spec.source}: group")
+    return default_group(name)
+
+
+def _check_names(cases: list[SweepCase], spec: _Spec) -> None:
+    """Check that every case's name is a folder name, not reserved, and unique."""
     seen: dict[str, int] = {}
     for i, c in enumerate(cases, start=1):
         if not NAME_OK.match(c.name) or c.name in RESERVED:
-            raise InputError(f"{source}: case_name", c.name,
+            raise InputError(f"{spec.source}: case_name", c.name,
                              "a case name is a folder name: letters, digits and . _ + = @ -, "
                              f"not starting with '.', not {', '.join(sorted(RESERVED))}")
         if c.name in seen:
-            fields = ", ".join(["{case}", "{n}", *[f"{{{a.key}}}" for a in axes]])
-            raise InputError(f"{source}: case_name", name_format,
+            fields = ", ".join(["{case}", "{n}", *[f"{{{a.key}}}" for a in spec.axes]])
+            raise InputError(f"{spec.source}: case_name", spec.name_format,
                              f"gives the name {c.name!r} to cases {seen[c.name]} and {i}: "
                              f"names must be unique (fields: {fields})")
         seen[c.name] = i
-    return Sweep(name=name, description=data.get("description", ""), path=source, mode=mode,
-                 plots=plots, cases=cases, axes=[a.key for a in axes])
+
+
+def load_sweep(path: str | Path, overrides: dict[str, object] | None = None,
+               mode: str | None = None) -> Sweep:
+    """Read a sweep file and expand it into validated cases. ``overrides`` (dotted case keys,
+    e.g. from ``--set``/``--duration``) apply last; ``mode`` replaces the file's."""
+    path = Path(path)
+    spec = _validate(_read(path), path, overrides, mode)
+    cases = [c for file in spec.files for c in _expand(spec, file)]
+    _check_names(cases, spec)
+    return Sweep(name=spec.name, description=spec.description, path=spec.source,
+                 mode=spec.mode, plots=spec.plots, cases=cases, axes=[a.key for a in spec.axes])
 
 
 def parse_assignment(text: str) -> tuple[str, object]:
