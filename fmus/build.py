@@ -27,6 +27,10 @@ import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
+from moorcosim.provenance import describe, file_hash
+
+from .moorcosim_slave import BUNDLE_FILE
+
 HERE = Path(__file__).resolve().parent
 ADAPTERS = {"MooringLine": "mooring_line.py", "Vessel": "vessel.py"}
 """FMU model name -> adapter file in this folder."""
@@ -60,6 +64,16 @@ def _load_adapter_module(path: Path):
         if added:
             sys.path.remove(folder)
     return mod
+
+
+def bundle_record(*slave_files: Path) -> dict:
+    """What an FMU built now bundles: the ``moorcosim`` package (version, source hash) and
+    its slave's files (the adapter first, then what it imports from beside it)."""
+    info: dict = describe()
+    info.pop("location")
+    info["adapter"] = Path(slave_files[0]).name
+    info["slave_files"] = {Path(f).name: file_hash(f) for f in slave_files}
+    return info
 
 
 def _package_dir() -> Path:
@@ -155,8 +169,6 @@ def build_fmu(model: str, out_dir: Path, runtime: str = "moorcosim") -> Path:
         raise ValueError(f"runtime = {runtime!r}: must be one of {', '.join(RUNTIMES)}")
     import pythonfmu
     from pythonfmu.builder import FmuBuilder
-
-    from moorcosim.provenance import BUNDLE_FILE, bundle_record
 
     binaries = Path(pythonfmu.__file__).parent / "resources" / "binaries"
     if not any(binaries.rglob("*.so")) and not any(binaries.rglob("*.dll")):

@@ -1,7 +1,8 @@
-"""What the moorcosim FMU adapters share: errors, logging and the Real value plumbing.
+"""What the moorcosim FMU adapters share: errors, logging, the Real value plumbing, FMI
+variables from a model's declaration (``moorcosim.interface``) and the bundle check.
 
 No physics here. An adapter (``mooring_line.py``, ``vessel.py``) subclasses ``MoorcosimSlave``,
-registers its variables, and sets:
+registers its variables from the model's declaration (``_declare``), and sets:
 
 - ``self._inputs``: the float64 array of its Real inputs, ``self._input_vrs`` their value
   references in array order;
@@ -18,16 +19,21 @@ values, never NaN (docs/fmus.md). The FMU bundles this file next to its adapter.
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
 import numpy as np
-from pythonfmu import Fmi2Slave, Real
+from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real, String
 from pythonfmu.enums import Fmi2Status
 
 from moorcosim.errors import MoorcosimError
-from moorcosim.provenance import check_bundle
-from moorcosim.value_regions import regions
+from moorcosim.interface import Role, Variable
+from moorcosim.provenance import describe, file_hash
+
+FMI_TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean, "String": String}
+CAUSALITY = {Role.PARAMETER: Fmi2Causality.parameter, Role.INPUT: Fmi2Causality.input,
+             Role.OUTPUT: Fmi2Causality.output, Role.STATE: Fmi2Causality.output}
 
 
 class MoorcosimSlave(Fmi2Slave):
@@ -54,6 +60,22 @@ class MoorcosimSlave(Fmi2Slave):
     def _advance(self, current_time: float, step_size: float) -> bool:
         raise NotImplementedError
 
+    def _declare(self, var: Variable, getter, setter=None) -> int:
+        """Register the FMI variable of a declared model variable; returns its value
+        reference. Parameters are fixed, Real inputs and outputs continuous, other outputs
+        discrete; the start value is what ``getter`` returns when the FMU is built."""
+        if var.role is Role.PARAMETER:
+            variability = Fmi2Variability.fixed
+        elif var.type == "Real":
+            variability = Fmi2Variability.continuous
+        else:
+            variability = Fmi2Variability.discrete
+        fmi = FMI_TYPES[var.type](var.name, causality=CAUSALITY[var.role],
+                                  variability=variability, description=var.description,
+                                  getter=getter, setter=setter)
+        self.register_variable(fmi)
+        return fmi.value_reference
+
     def _finish_registration(self) -> None:
         """After the variables are registered: the Real accessors by value reference."""
         reals = [v for v in self.vars.values() if isinstance(v, Real)]
@@ -64,9 +86,12 @@ class MoorcosimSlave(Fmi2Slave):
     def _set_outputs(self, out: np.ndarray) -> None:
         self._out = out
 
-    def _output_getter(self, idx: int):
-        """Getter of the output at index ``idx`` (reads ``self._out`` when called)."""
-        return lambda: self._out[idx]
+    def _output_getter(self, idx: int, cast=None):
+        """Getter of the output at index ``idx`` (reads ``self._out`` when called), through
+        ``cast`` (int, bool) for an Integer or Boolean output."""
+        if cast is None or cast is float:
+            return lambda: self._out[idx]
+        return lambda: cast(self._out[idx])
 
     # ---------------------------------------------------------------------- messages
     def _error(self, message: str) -> None:
@@ -174,3 +199,98 @@ class MoorcosimSlave(Fmi2Slave):
         except Exception as exc:
             self.log(f"internal error in the {self.WHAT} step: {exc!r}", Fmi2Status.error)
         return False
+
+
+def units(variables) -> dict[str, str]:
+    """Variable name -> unit of the declared variables that have one (for the build step's
+    ``modelDescription.xml``)."""
+    return {v.name: v.unit for v in variables if v.unit}
+
+
+def regions(index_of: dict[int, int], array: np.ndarray) -> list[tuple[int, np.ndarray]]:
+    """Real values kept in a numpy array as regions of value references for the moorcosim
+    runtime's fast path (fmus/c/pyfmi2.c, docs/fmus.md "Fast path"): the maximal runs of
+    consecutive value references that map to consecutive elements, each ``(first_vr,
+    array)`` with element ``i`` the value of reference ``first_vr + i``.
+
+    ``index_of`` maps a value reference to its index in the 1-D C-contiguous float64
+    ``array``.
+    """
+    if array.ndim != 1 or array.dtype != np.float64 or not array.flags.c_contiguous:
+        raise ValueError("regions need a 1-D C-contiguous float64 array")
+    out = []
+    run_vr = run_idx = None
+    n = 0
+    for vr in sorted(index_of):
+        idx = index_of[vr]
+        if run_vr is not None and vr == run_vr + n and idx == run_idx + n:
+            n += 1
+            continue
+        if run_vr is not None:
+            out.append((run_vr, array[run_idx:run_idx + n]))
+        run_vr, run_idx, n = vr, idx, 1
+    if run_vr is not None:
+        out.append((run_vr, array[run_idx:run_idx + n]))
+    return out
+
+
+# ------------------------------------------------------------------- what an FMU bundles
+BUNDLE_FILE = "moorcosim_bundle.json"
+"""Written into an FMU's resources by the build step: what it bundles (version, source
+hash of ``moorcosim``, hashes of the adapter and this file)."""
+
+_file_cache: dict[Path, str] = {}
+
+
+def bundled_package(resources_dir: str | Path | None) -> Path | None:
+    """The ``moorcosim`` copy in an FMU's resources folder, if it holds one: shipped files
+    are read from there (the loaded package in ``sys.modules`` may come from a folder a
+    master has since deleted)."""
+    if not resources_dir:
+        return None
+    p = Path(resources_dir) / "moorcosim"
+    return p if (p / "data").is_dir() else None
+
+
+def loaded_file_hash(path: Path) -> str:
+    """``file_hash`` of a loaded module's file, remembered for the life of the process.
+
+    A master may delete the folder it extracted the first FMU to and instantiate the FMU
+    again from a new folder, while the module in ``sys.modules`` still names the first
+    folder's file: the hash is that of the code that was loaded, taken while it existed.
+    """
+    key = Path(path).resolve()
+    if key not in _file_cache:
+        _file_cache[key] = file_hash(key)
+    return _file_cache[key]
+
+
+def check_bundle(resources: Path, *loaded_files: Path) -> None:
+    """Raise RuntimeError if the loaded package or slave files are not the ones this FMU
+    bundles.
+
+    ``resources`` is the FMU instance's own resources folder; ``loaded_files`` the files of
+    the slave's modules as loaded in this process (the adapter and its base). No record there
+    (the adapter run from a source checkout) means nothing to check.
+    """
+    record_path = Path(resources) / BUNDLE_FILE
+    if not record_path.is_file():
+        return
+    record = json.loads(record_path.read_text())
+    loaded = describe()
+    problems = []
+    if record.get("source_hash") != loaded["source_hash"]:
+        problems.append(f"it bundles moorcosim {record.get('version')} (source "
+                        f"{str(record.get('source_hash'))[:12]}) but this process already runs "
+                        f"moorcosim {loaded['version']} (source {loaded['source_hash'][:12]}) "
+                        f"from {loaded['location']}")
+    recorded = record.get("slave_files", {})
+    for f in loaded_files:
+        if recorded.get(Path(f).name) != loaded_file_hash(f):
+            problems.append(f"its {Path(f).name} differs from the one already loaded in this "
+                            f"process ({f})")
+    if problems:
+        raise RuntimeError(
+            "FMU built from a different moorcosim than the one loaded: " + "; ".join(problems)
+            + ". Python FMUs in one process share modules: use FMUs built from one version, or "
+              "run them in separate processes.")

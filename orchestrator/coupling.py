@@ -1,4 +1,5 @@
-"""The fixed-step master algorithm (DESIGN.md; thesis: vessel, then lines, every 0.01 s).
+"""The fixed-step master algorithm (docs/architecture.md, "The life of one communication
+step"; the thesis: vessel, then lines, every 0.01 s).
 
 Gauss-Seidel (default, the thesis's order): the vessel advances from t to t + dt under the
 lines' forces at t; then each line advances from t to t + dt with its fairlead starting at the

@@ -26,8 +26,13 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from moorcosim.errors import MoorcosimError
+from moorcosim.errors import InputError, MoorcosimError
+from moorcosim.interface import ModelInterface
+from moorcosim.mooring import LINE
+from moorcosim.mooring.interface import INPUTS as LINE_INPUTS
 from moorcosim.provenance import file_hash, source_hash
+from moorcosim.vessel import VESSEL
+from moorcosim.vessel.interface import ENVIRONMENT, STATES
 
 from . import fmi_logging
 from .fmi_logging import STATUS
@@ -131,31 +136,38 @@ def prepare_fmus(cache: Path | None = None, log: logging.Logger | None = None
 
 
 class FmuInstance:
-    """One FMU instance through fmpy's low-level calls, with its log captured."""
+    """One FMU instance through fmpy's low-level calls, with its log captured: every message
+    goes to ``log`` (and, with ``keep_messages``, into ``messages`` as (status, text)); the
+    last Error or Fatal text is ``last_error``."""
 
-    def __init__(self, loaded: LoadedFmu, name: str, log: logging.Logger | None) -> None:
+    def __init__(self, loaded: LoadedFmu, name: str, log: logging.Logger | None,
+                 keep_messages: bool = False) -> None:
         self.name = name
         self.log = log or logging.getLogger("moorcosim.fmu")
         self.md = loaded.md
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.last_error = ""
+        self.messages: list[tuple[str, str]] = []
 
         def handler(status, category, text):
             level = (logging.INFO if status == 0 else logging.WARNING if status == 1
                      else logging.ERROR)
             self.log.log(level, "[%s %s] %s", self.name, STATUS[status], text)
+            if keep_messages:
+                self.messages.append((STATUS[status], text))
             if status >= 2:
                 self.last_error = text
 
-        self._route = fmi_logging.register(name, handler)
+        # one process-wide FMI logger, routed by instance name (fmpy's proxy keeps one global)
+        self.route = fmi_logging.register(name, handler)
         cb = fmi_logging.callbacks()
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=str(loaded.unzipped),
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=self._route)
+                             instanceName=self.route)
         try:
             self.fmu.instantiate(callbacks=cb, loggingOn=True)
         except Exception as exc:
-            fmi_logging.unregister(self._route)
+            fmi_logging.unregister(self.route)
             raise FmuError(f"{name}: cannot instantiate {loaded.path.name}: "
                            f"{self.last_error or exc}") from exc
         self.component = self.fmu.component
@@ -202,34 +214,54 @@ class FmuInstance:
             self.fmu.terminate()
         finally:
             self.fmu.freeInstance()
-            fmi_logging.unregister(self._route)
+            fmi_logging.unregister(self.route)
+
+
+class ChannelReader:
+    """Reads a list of declared output channels of one FMU instance into a row: one
+    fmi2GetReal, fmi2GetInteger, fmi2GetBoolean per type present, preallocated buffers."""
+
+    _CTYPES = {"Real": ctypes.c_double, "Integer": ctypes.c_int, "Boolean": ctypes.c_int}
+    _GETTERS = {"Real": "fmi2GetReal", "Integer": "fmi2GetInteger", "Boolean": "fmi2GetBoolean"}
+
+    def __init__(self, inst: FmuInstance, model: ModelInterface, names: tuple[str, ...]):
+        self.inst = inst
+        self._groups = []
+        for kind, ctype in self._CTYPES.items():
+            pos = [i for i, n in enumerate(names) if model[n].type == kind]
+            if pos:
+                vr = (ctypes.c_uint * len(pos))(*[inst.vr[names[i]] for i in pos])
+                values = (ctype * len(pos))()
+                self._groups.append((getattr(inst.fmu.dll, self._GETTERS[kind]), vr, values,
+                                     np.ctypeslib.as_array(values), np.array(pos)))
+
+    def read(self, out: np.ndarray) -> None:
+        for get, vr, values, view, pos in self._groups:
+            if get(self.inst.component, vr, len(pos), values):
+                raise FmuError(f"{self.inst.name}: reading the recorded outputs failed: "
+                               f"{self.inst.last_error or 'no message logged'}")
+            out[pos] = view
 
 
 class FmuLine:
     """A MooringLine.fmu instance (fmus/mooring_line.py) as a line unit."""
 
-    INPUTS = ["fairlead_x", "fairlead_y", "fairlead_z", "fairlead_vx", "fairlead_vy",
-              "fairlead_vz"]
+    INPUTS = [v.name for v in LINE_INPUTS]
 
     def __init__(self, loaded: LoadedFmu, setup: LineSetup, fairlead: np.ndarray,
                  log: logging.Logger | None = None, start_time: float = 0.0) -> None:
         self.name = setup.name
         self.inst = inst = FmuInstance(loaded, setup.name, log)
+        options = setup.options()
         inst.initialize(
-            reals={"dt_internal": setup.dt_internal, "ramp_time": setup.ramp_time,
-                   "current_speed": setup.current_speed, "current_dir": setup.current_dir,
+            reals={**{n: v for n, v in options.items() if LINE[n].type == "Real"},
                    **dict(zip(self.INPUTS, [*map(float, fairlead), 0.0, 0.0, 0.0],
                               strict=True))},
-            booleans={"planar": setup.planar}, strings={"line_file": setup.text()},
-            start_time=start_time)
+            booleans={n: v for n, v in options.items() if LINE[n].type == "Boolean"},
+            strings={"line_file": setup.text()}, start_time=start_time)
         self._in_vr, self._in, _ = inst.real_buffer(self.INPUTS)  # _in: rebound by bind
         self._f_vr, self._f, self._f_np = inst.real_buffer(["Fx", "Fy", "Fz"])
-        reals = [c for c in LINE_CHANNELS if c != "iterations"]
-        reals = [{"anchor_x": "anchor_pos_x", "anchor_y": "anchor_pos_y"}.get(c, c)
-                 for c in reals]
-        self._rec_vr, self._rec, self._rec_np = inst.real_buffer(reals)
-        self._it_vr = (ctypes.c_uint * 1)(inst.vr["iterations"])
-        self._it = (ctypes.c_int * 1)()
+        self._channels = ChannelReader(inst, LINE, LINE_CHANNELS)
         self._set, self._do, self._get = inst.raw("fmi2SetReal", "fmi2DoStep", "fmi2GetReal")
         self._c = inst.component
         self._read_force()
@@ -260,11 +292,7 @@ class FmuLine:
                            f"{self.inst.last_error or 'no message logged'}")
 
     def record(self, out):
-        c = self._c
-        self.inst.call("getReal", self._get, c, self._rec_vr, len(self._rec_np), self._rec)
-        self.inst.call("getInteger", self.inst.fmu.fmi2GetInteger, c, self._it_vr, 1, self._it)
-        out[:-1] = self._rec_np
-        out[-1] = self._it[0]
+        self._channels.read(out)
 
     def shape(self):
         text = self.inst.call("getString", self.inst.fmu.getString,
@@ -277,6 +305,22 @@ class FmuLine:
         self.inst.close()
 
 
+def fairlead_capacity(loaded: LoadedFmu) -> int:
+    """How many fairleads a Vessel.fmu has variables for (its ``fairlead<k>_Fx`` inputs)."""
+    return sum(1 for v in loaded.md.modelVariables
+               if v.causality == "input" and re.fullmatch(r"fairlead\d+_Fx", v.name))
+
+
+def check_fairleads(loaded: LoadedFmu, n_lines: int) -> None:
+    """A case's lines against the vessel FMU's fairlead variables: an InputError naming
+    ``lines`` when there are more lines than the FMU takes."""
+    cap = fairlead_capacity(loaded)
+    if n_lines > cap:
+        raise InputError("lines", f"{n_lines} lines", f"the vessel FMU takes at most {cap} "
+                         "fairleads; run the case in process (--mode inprocess), which takes "
+                         "any number")
+
+
 class FmuVessel:
     """A Vessel.fmu instance (fmus/vessel.py) as the vessel unit.
 
@@ -286,24 +330,20 @@ class FmuVessel:
 
     def __init__(self, loaded: LoadedFmu, setup: VesselSetup,
                  log: logging.Logger | None = None, start_time: float = 0.0) -> None:
-        self.inst = inst = FmuInstance(loaded, "vessel", log)
         hull = setup.fairleads_hull
         self.n_fairleads = n = len(hull)
+        check_fairleads(loaded, n)
+        self.inst = inst = FmuInstance(loaded, "vessel", log)
         env = setup.environment
-        st = setup.initial_state
-        reals = {"wave_height": env.wave_height, "wave_lambda_over_L": env.wave_lambda_over_L,
-                 "wave_period": env.wave_period, "wave_dir": env.wave_dir,
-                 "wave_phase": env.wave_phase, "wind_speed": env.wind_speed,
-                 "wind_dir": env.wind_dir, "current_speed": env.current_speed,
-                 "current_dir": env.current_dir, "ramp_time": env.ramp_time,
-                 "initial_x": st.x, "initial_y": st.y, "initial_yaw": st.psi,
-                 "initial_u": st.u, "initial_v": st.v, "initial_r": st.r}
+        reals = {v.name: getattr(env, v.name) for v in ENVIRONMENT if v.type == "Real"}
+        reals.update({f"initial_{s.name}": getattr(setup.initial_state, s.name)
+                      for s in STATES})
         for k in range(n):
             for j, ax in enumerate(("xb", "yb", "zb")):
                 reals[f"fairlead{k + 1}_{ax}"] = hull[k, j]
+        booleans = {v.name: getattr(env, v.name) for v in ENVIRONMENT if v.type == "Boolean"}
         inst.initialize(reals=reals, integers={"n_fairleads": n},
-                        booleans={"ramp_directions": env.ramp_directions,
-                                  "mooring_3d": setup.mooring_3d},
+                        booleans={**booleans, "mooring_3d": setup.mooring_3d},
                         strings={"vessel_file": setup.file, "table_file": setup.table_file},
                         start_time=start_time)
         self._in_vr, self._in, _ = inst.real_buffer(  # _in: rebound by bind
@@ -313,7 +353,8 @@ class FmuVessel:
             [f"fairlead{k + 1}_{q}" for q in ("x", "y", "z") for k in range(n)]
             + [f"fairlead{k + 1}_{q}" for q in ("vx", "vy", "vz") for k in range(n)])
         self._pos, self._vel = out_np[:3 * n].reshape(3, n).T, out_np[3 * n:].reshape(3, n).T
-        self._rec_vr, self._rec, self._rec_np = inst.real_buffer(list(MOTIONS) + list(LOADS))
+        self._channels = ChannelReader(inst, VESSEL, (*MOTIONS, *LOADS))
+        self._row = np.zeros(len(MOTIONS) + len(LOADS))
         self._set, self._do, self._get = inst.raw("fmi2SetReal", "fmi2DoStep", "fmi2GetReal")
         self._c = inst.component
         self._n_in, self._n_out = 3 * n, 6 * n
@@ -341,10 +382,9 @@ class FmuVessel:
         return self._pos, self._vel
 
     def record(self, motions, loads):
-        self.inst.call("getReal", self._get, self._c, self._rec_vr, len(self._rec_np),
-                       self._rec)
-        motions[:] = self._rec_np[:len(MOTIONS)]
-        loads[:] = self._rec_np[len(MOTIONS):]
+        self._channels.read(self._row)
+        motions[:] = self._row[:len(MOTIONS)]
+        loads[:] = self._row[len(MOTIONS):]
 
     def close(self):
         self.inst.close()

@@ -9,6 +9,7 @@ non-zero.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import logging
 import os
@@ -50,94 +51,136 @@ def _logger(out_dir: Path, name: str) -> logging.Logger:
     return log
 
 
-def build_units(case: Case, mode: str, log: logging.Logger, fmu_cache: Path | None = None):
-    """The vessel and line units of a case, in process or through the FMUs."""
+def _release_log(log: logging.Logger) -> None:
+    """Close and remove the run's handlers (a long-lived process, a sweep's worker, runs
+    many cases)."""
+    for h in list(log.handlers):
+        log.removeHandler(h)
+        h.close()
+
+
+def _close_unit(unit, log: logging.Logger) -> None:
+    try:
+        unit.close()
+    except Exception as exc:  # closing must not hide the run's own outcome
+        log.warning("closing %s: %s", getattr(unit, "name", "vessel"), exc)
+
+
+def build_units(case: Case, mode: str, log: logging.Logger, fmu_cache: Path | None = None,
+                stack: contextlib.ExitStack | None = None):
+    """The vessel and line units of a case, in process or through the FMUs. With ``stack``
+    each unit is closed when the stack unwinds, also when a later one fails to start."""
+    if mode not in MODES:
+        raise ValueError(f"mode = {mode!r}: must be one of {MODES}")
+    keep = stack.callback if stack is not None else (lambda *args: None)
     vsetup, lsetups = prepare(case)
     if mode == "inprocess":
         vessel = DirectVessel(vsetup)
-        pos0, _ = vessel.initial()
-        lines = [DirectLine(ls, pos0[i]) for i, ls in enumerate(lsetups)]
-        return vessel, lines
-    if mode != "fmu":
-        raise ValueError(f"mode = {mode!r}: must be one of {MODES}")
-    from .fmu_units import FmuLine, FmuVessel, prepare_fmus
+        new_line = DirectLine
+    else:
+        from .fmu_units import FmuLine, FmuVessel, prepare_fmus
 
-    fmus = prepare_fmus(fmu_cache, log)
-    vessel = FmuVessel(fmus["Vessel"], vsetup, log)
+        fmus = prepare_fmus(fmu_cache, log)
+        vessel = FmuVessel(fmus["Vessel"], vsetup, log)
+
+        def new_line(ls, fairlead):
+            return FmuLine(fmus["MooringLine"], ls, fairlead, log)
+    keep(_close_unit, vessel, log)
     pos0, _ = vessel.initial()
-    lines = [FmuLine(fmus["MooringLine"], ls, pos0[i], log) for i, ls in enumerate(lsetups)]
+    lines = []
+    for i, ls in enumerate(lsetups):
+        lines.append(new_line(ls, pos0[i]))
+        keep(_close_unit, lines[-1], log)
     return vessel, lines
 
 
-def run_case(case: Case, out_dir: str | Path, mode: str = "fmu", progress: bool = True,
-             fmu_cache: Path | None = None, flush_seconds: float | None = None,
-             stop_after: float | None = None) -> RunResult:
-    """Run ``case`` and write its results folder. ``stop_after`` (simulated seconds) stops the
-    run early as an interruption would (for tests)."""
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    if flush_seconds is None:
-        flush_seconds = float(os.environ.get("MOORCOSIM_FLUSH_SECONDS", "60"))
-    log = _logger(out, case.name)
+@dataclass
+class _Progress:
+    """What a run has got to: its units, loop and recorder once they exist."""
+
+    vessel: object = None
+    lines: list | None = None
+    loop: CouplingLoop | None = None
+    recorder: Recorder | None = None
+
+    @property
+    def time(self) -> float:
+        return self.loop.time if self.loop is not None else 0.0
+
+
+def _simulate(case: Case, mode: str, log: logging.Logger, fmu_cache: Path | None,
+              flush_seconds: float, stop_after: float | None, bar: Progress,
+              stack: contextlib.ExitStack, run: _Progress, out: Path) -> tuple[str, str]:
+    """Build the units and step the case; returns (status, message). Every failure is
+    caught here and reported (an unexpected one with its traceback in the log)."""
     sim = case.simulation
-    log.info("case %s (%s): %s, %d lines, duration %g s, dt %g s, %s coupling, mode %s",
-             case.name, case.path, case.description, len(case.lines), sim.duration, sim.dt,
-             sim.coupling, mode)
-    start = time.monotonic()
-    vessel = lines = None
-    recorder = None
-    bar = Progress(case.name, sim.duration, enabled=progress)
-    status, message, t_stop = "failed", "", 0.0
     try:
-        vessel, lines = build_units(case, mode, log, fmu_cache)
-        loop = CouplingLoop(vessel, lines, sim.dt, sim.coupling)
-        recorder = Recorder(out, case, [ln.name for ln in lines], flush_seconds)
-        recorder.sample(0.0, vessel, lines)
-        recorder.shape(0.0, lines)
-        recorder.track_tension(0.0, loop.forces)
-        out_every, shape_every = sim.output_every, sim.shape_every
+        run.vessel, run.lines = build_units(case, mode, log, fmu_cache, stack)
+        run.loop = loop = CouplingLoop(run.vessel, run.lines, sim.dt, sim.coupling)
+        run.recorder = rec = Recorder(out, case, [ln.name for ln in run.lines], flush_seconds)
+        rec.sample(0.0, run.vessel, run.lines)
+        rec.shape(0.0, run.lines)
+        rec.track_tension(0.0, loop.forces)
         n_steps = sim.n_steps
         if stop_after is not None:
             n_steps = min(n_steps, int(round(stop_after / sim.dt)))
         for k in range(1, n_steps + 1):
             loop.step()
             t = k * sim.dt
-            recorder.track_tension(t, loop.forces)
-            if k % out_every == 0:
-                recorder.sample(t, vessel, lines)
+            rec.track_tension(t, loop.forces)
+            if k % sim.output_every == 0:
+                rec.sample(t, run.vessel, run.lines)
                 bar.update(t)
-            if k % shape_every == 0:
-                recorder.shape(t, lines)
-        t_stop = loop.time
+            if k % sim.shape_every == 0:
+                rec.shape(t, run.lines)
         if n_steps < sim.n_steps:
-            status, message = "interrupted", f"stopped on request at t = {t_stop:g} s"
-        else:
-            status, message = "completed", f"completed at t = {t_stop:g} s"
+            return "interrupted", f"stopped on request at t = {run.time:g} s"
+        return "completed", f"completed at t = {run.time:g} s"
     except KeyboardInterrupt:
-        t_stop = loop.time if recorder is not None else 0.0
-        status, message = "interrupted", f"interrupted (Ctrl-C) at t = {t_stop:g} s"
+        return "interrupted", f"interrupted (Ctrl-C) at t = {run.time:g} s"
     except MoorcosimError as exc:
-        t_stop = loop.time if recorder is not None else 0.0
-        status, message = "failed", f"stopped at t = {t_stop:g} s: {exc}"
-    wall = time.monotonic() - start
-    log.info(message)
-    summary = {}
-    if recorder is not None:
-        if recorder.time[recorder.n - 1] < t_stop - 1e-9:
-            recorder.sample(t_stop, vessel, lines)  # the last state, off the sample grid
-        summary = recorder.finish(status, message, wall, extra={"mode": mode})
-        log.info("results: %s", out)
-    else:
-        (out / "summary.json").write_text(json.dumps(
-            {"case": case.name, "status": status, "message": message, "mode": mode}, indent=2))
-    for unit in [*(lines or []), *([vessel] if vessel is not None else [])]:
-        try:
-            unit.close()
-        except Exception as exc:  # closing must not hide the run's own outcome
-            log.warning("closing %s: %s", getattr(unit, "name", "vessel"), exc)
-    for h in list(log.handlers):  # a long-lived process (a sweep's worker) runs many cases
-        log.removeHandler(h)
-        h.close()
+        return "failed", f"stopped at t = {run.time:g} s: {exc}"
+    except Exception as exc:
+        log.exception("internal error")
+        return "failed", f"stopped at t = {run.time:g} s: internal error: {exc!r}"
+
+
+def run_case(case: Case, out_dir: str | Path, mode: str = "fmu", progress: bool = True,
+             fmu_cache: Path | None = None, flush_seconds: float | None = None,
+             stop_after: float | None = None) -> RunResult:
+    """Run ``case`` and write its results folder. ``stop_after`` (simulated seconds) stops the
+    run early as an interruption would (for tests). Whatever happens, the units and the log
+    handlers are released on the way out."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    if flush_seconds is None:
+        flush_seconds = float(os.environ.get("MOORCOSIM_FLUSH_SECONDS", "60"))
+    sim = case.simulation
+    start = time.monotonic()
+    bar = Progress(case.name, sim.duration, enabled=progress)
+    run = _Progress()
+    with contextlib.ExitStack() as stack:
+        log = _logger(out, case.name)
+        stack.callback(_release_log, log)
+        log.info("case %s (%s): %s, %d lines, duration %g s, dt %g s, %s coupling, mode %s",
+                 case.name, case.path, case.description, len(case.lines), sim.duration,
+                 sim.dt, sim.coupling, mode)
+        status, message = _simulate(case, mode, log, fmu_cache, flush_seconds, stop_after, bar,
+                                    stack, run, out)
+        t_stop = run.time
+        log.info(message)
+        summary = {}
+        rec = run.recorder
+        if rec is not None:
+            if rec.time[rec.n - 1] < t_stop - 1e-9:
+                rec.sample(t_stop, run.vessel, run.lines)  # the last state, off the sample grid
+            summary = rec.finish(status, message, time.monotonic() - start,
+                                 extra={"mode": mode})
+            log.info("results: %s", out)
+        else:
+            (out / "summary.json").write_text(json.dumps(
+                {"case": case.name, "status": status, "message": message, "mode": mode},
+                indent=2))
     bar.done(t_stop, status)
     return RunResult(status, message, t_stop, out, summary)
 

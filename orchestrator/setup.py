@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from moorcosim.cases import Case
+from moorcosim.mooring.interface import PARAMETERS
 from moorcosim.mooring.linefile import line_from_dict
 from moorcosim.schema import parse_text
 from moorcosim.vessel.definition import VesselDefinition, load_vessel
@@ -48,6 +49,11 @@ class LineSetup:
         """The line definition as JSON text (the line FMU's ``line_file`` parameter)."""
         return json.dumps(self.data)
 
+    def options(self) -> dict:
+        """The line's declared parameters but ``line_file`` (the keywords of ``MooringLine``,
+        the FMU's parameters of the same names)."""
+        return {v.name: getattr(self, v.name) for v in PARAMETERS if v.name != "line_file"}
+
     def definition(self, fairlead: np.ndarray):
         return line_from_dict(self.data, source=f"line {self.name}",
                               fairlead=tuple(float(c) for c in fairlead))
@@ -67,7 +73,7 @@ def prepare(case: Case) -> tuple[VesselSetup, list[LineSetup]]:
             current_dir=env.current_dir, ramp_time=env.ramp_time,
             ramp_directions=env.ramp_directions),
         fairleads_hull=hull, fairleads_body=body,
-        initial_state=VesselState(x=case.vessel.x, y=case.vessel.y, psi=case.vessel.heading),
+        initial_state=VesselState(x=case.vessel.x, y=case.vessel.y, yaw=case.vessel.heading),
         mooring_3d=case.vessel.mooring_3d)
     lines = []
     for spec in case.lines:

@@ -163,7 +163,7 @@ def _drop_fmu_paths() -> None:
     """Remove the FMU resources folders that pythonfmu puts on sys.path when FMUs run in this
     process: a worker process started now inherits sys.path and would import the bundled
     moorcosim from that shared extraction folder instead of the installed one."""
-    from moorcosim.provenance import BUNDLE_FILE
+    from moorcosim_fmus.moorcosim_slave import BUNDLE_FILE
 
     sys.path[:] = [p for p in sys.path if not (Path(p) / BUNDLE_FILE).is_file()]
 

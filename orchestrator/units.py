@@ -5,7 +5,8 @@ The coupling loop (``coupling.py``) talks to units only; two implementations exi
 ``FmuVessel``/``FmuLine`` in ``fmu_units.py`` (the FMUs through fmpy). Both follow the same
 protocol, so the two runners differ only in how a unit is reached.
 
-Recorded channels (the order of the arrays ``record`` fills):
+The recorded channels (the order of the arrays ``record`` fills) are those the models'
+declarations mark ``recorded`` (``moorcosim.mooring.interface``, ``moorcosim.vessel.interface``).
 """
 
 from __future__ import annotations
@@ -15,19 +16,20 @@ from typing import Protocol
 import numpy as np
 
 from moorcosim.errors import MoorcosimError
-from moorcosim.mooring import MooringLine
-from moorcosim.vessel.model import Vessel
+from moorcosim.interface import Role
+from moorcosim.mooring import LINE, MooringLine
+from moorcosim.vessel import VESSEL, Vessel
 
 from .setup import LineSetup, VesselSetup
 
-MOTIONS = ("x", "y", "z", "roll", "pitch", "yaw", "u", "v", "r")
-MOTION_UNITS = ("m", "m", "m", "rad", "rad", "rad", "m/s", "m/s", "rad/s")
-LOADS = tuple(f"{c}_{src}" for src in ("hull", "wind", "drift", "mooring")
-              for c in ("X", "Y", "N"))
-LOAD_UNITS = tuple(u for _ in range(4) for u in ("N", "N", "N.m"))
-LINE_CHANNELS = ("Fx", "Fy", "Fz", "tension_fairlead", "tension_anchor", "anchor_x",
-                 "anchor_y", "laid_length", "iterations")
-LINE_UNITS = ("N", "N", "N", "N", "N", "m", "m", "m", "1")
+# The recorded channels come from the models' declarations (``recorded=True``), in their
+# declaration order: the vessel's states and loads, and per line its outputs.
+MOTIONS = tuple(v.name for v in VESSEL.recorded if v.role is Role.STATE)
+LOADS = tuple(v.name for v in VESSEL.recorded if v.role is Role.OUTPUT)
+LINE_CHANNELS = tuple(v.name for v in LINE.recorded)
+MOTION_UNITS = tuple(VESSEL[n].unit or "1" for n in MOTIONS)
+LOAD_UNITS = tuple(VESSEL[n].unit or "1" for n in LOADS)
+LINE_UNITS = tuple(LINE[n].unit or "1" for n in LINE_CHANNELS)
 
 
 class VesselUnit(Protocol):
@@ -80,6 +82,9 @@ class DirectVessel:
                             mooring_3d=setup.mooring_3d)
         self.n_fairleads = self.model.n_fairleads
         self._forces = np.zeros((self.n_fairleads, 3))
+        index = self.model.outputs.index
+        self._motions = np.array([index(n) for n in MOTIONS])
+        self._loads = np.array([index(n) for n in LOADS])
 
     def bind(self, forces, need_velocities):
         self._forces = forces
@@ -94,10 +99,9 @@ class DirectVessel:
         return self.model.step(t, dt, self._forces)
 
     def record(self, motions, loads):
-        s = self.model.outputs()
-        motions[:] = [s[n] for n in MOTIONS]
-        ld = self.model.loads
-        loads[:] = np.concatenate([ld[src] for src in ("hull", "wind", "drift", "mooring")])
+        out = self.model.outputs.array
+        motions[:] = out[self._motions]
+        loads[:] = out[self._loads]
 
     def close(self):
         pass
@@ -108,10 +112,9 @@ class DirectLine:
 
     def __init__(self, setup: LineSetup, fairlead: np.ndarray, start_time: float = 0.0) -> None:
         self.name = setup.name
-        self.model = MooringLine(setup.definition(fairlead), dt_internal=setup.dt_internal,
-                                 current_speed=setup.current_speed,
-                                 current_dir=setup.current_dir, ramp_time=setup.ramp_time,
-                                 planar=setup.planar, start_time=start_time)
+        self.model = MooringLine(setup.definition(fairlead), start_time=start_time,
+                                 **setup.options())
+        self._channels = np.array([self.model.outputs.index(n) for n in LINE_CHANNELS])
 
     def force(self):
         return self.model.force
@@ -127,10 +130,7 @@ class DirectLine:
             raise MoorcosimError(f"{self.name}: {exc}") from exc
 
     def record(self, out):
-        m = self.model
-        f = m.force
-        out[:] = (f[0], f[1], f[2], m.tension_fairlead, m.tension_anchor,
-                  *m.anchor_position[:2], m.laid_length, m.iterations)
+        out[:] = self.model.outputs.array[self._channels]
 
     def shape(self):
         return self.model.positions

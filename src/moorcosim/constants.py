@@ -1,6 +1,7 @@
 """Physical constants used throughout the project (SI units).
 
-Sources: ../shared/data/thesis-facts.toml ([units], [water], [air]).
+Sources: the thesis (kgf with standard gravity; air density of 3.5.2); sea water and steel
+where the thesis states none (standard values, docs/conventions.md).
 """
 
 GRAVITY = 9.80665

@@ -15,11 +15,3 @@ def shipped_file(*parts: str, package_dir: Path | None = None) -> Path:
     """
     root = Path(package_dir) if package_dir is not None else Path(str(resources.files("moorcosim")))
     return root.joinpath("data", *parts)
-
-
-def bundled_package(resources_dir: str | Path | None) -> Path | None:
-    """The ``moorcosim`` copy in an FMU's resources folder, if it holds one."""
-    if not resources_dir:
-        return None
-    p = Path(resources_dir) / "moorcosim"
-    return p if (p / "data").is_dir() else None

@@ -1,4 +1,9 @@
-"""A small fmpy driver for the FMU tests: one instance, its log messages and call statuses."""
+"""A small fmpy driver for the FMU tests: one instance, its log messages and call statuses.
+
+The instance itself (instantiation, the routed FMI logger, the captured messages, release) is
+the orchestrator's ``FmuInstance``; the driver adds what the tests ask of an FMU: calls that
+report their status instead of raising, and the line's and vessel's variables by name.
+"""
 
 from __future__ import annotations
 
@@ -6,35 +11,24 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
 
-from moorcosim_orchestrator import fmi_logging
 from moorcosim_orchestrator.fmi_logging import STATUS
+from moorcosim_orchestrator.fmu_units import FmuInstance as _Instance
+from moorcosim_orchestrator.fmu_units import LoadedFmu
 
 INPUTS = ["fairlead_x", "fairlead_y", "fairlead_z", "fairlead_vx", "fairlead_vy", "fairlead_vz"]
 OUTPUTS = ["Fx", "Fy", "Fz", "tension_fairlead", "tension_anchor", "anchor_pos_x",
            "anchor_pos_y", "laid_length", "residual"]
 
 
-class FmuInstance:
+class FmuInstance(_Instance):
     """One FMU instance driven through fmpy, with its log messages captured."""
 
     def __init__(self, fmu_path: Path, unzipdir: Path | None = None, name: str = "fmu"):
-        self.md = read_model_description(str(fmu_path))
+        md = read_model_description(str(fmu_path))
         self.dir = unzipdir or extract(str(fmu_path))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.messages: list[tuple[str, str]] = []
-
-        def handler(status, category, text):
-            self.messages.append((STATUS[status], text))
-
-        # one process-wide logger routed by instance name (fmpy's proxy keeps one global)
-        self.route = fmi_logging.register(name, handler)
-        cb = fmi_logging.callbacks()
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=self.route)
-        self.fmu.instantiate(callbacks=cb, loggingOn=True)
+        loaded = LoadedFmu(md.coSimulation.modelIdentifier, Path(fmu_path), Path(self.dir), md)
+        super().__init__(loaded, name, log=None, keep_messages=True)
 
     def initialize(self, start_time: float = 0.0, strings: dict | None = None,
                    reals: dict | None = None, booleans: dict | None = None,
@@ -59,13 +53,6 @@ class FmuInstance:
 
     def errors(self) -> list[str]:
         return [m for s, m in self.messages if s in ("ERROR", "FATAL")]
-
-    def close(self) -> None:
-        try:
-            self.fmu.terminate()
-        finally:
-            self.fmu.freeInstance()
-            fmi_logging.unregister(self.route)
 
 
 def _status(exc: Exception) -> str:

@@ -372,3 +372,13 @@ def test_simulate_fmu_twice_in_a_row_runs_the_default_line_again(fmu_path):
     for res in runs[1:]:
         assert np.array_equal(res["tension_fairlead"], runs[0]["tension_fairlead"])
     assert path_lengths[2] == path_lengths[1]
+
+
+def test_the_fmu_variables_are_the_declaration(fmu_path):
+    """One FMI variable per declared variable, in declaration order, with its unit and role."""
+    from moorcosim.mooring import LINE
+
+    md = read_model_description(str(fmu_path))
+    got = [(v.name, v.causality, v.type, v.unit or "") for v in md.modelVariables]
+    role = {"parameter": "parameter", "input": "input", "output": "output", "state": "output"}
+    assert got == [(v.name, role[v.role], v.type, v.unit) for v in LINE]

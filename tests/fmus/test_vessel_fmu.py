@@ -3,6 +3,7 @@ a second master."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 from pathlib import Path
@@ -14,7 +15,6 @@ from fmpy.validation import validate_fmu
 from fmu_driver import VESSEL_INPUTS, FmuVessel
 
 from moorcosim.vessel import (
-    LOAD_NAMES,
     Environment,
     Vessel,
     VesselState,
@@ -65,10 +65,9 @@ def fairlead_parameters(hull) -> dict[str, float]:
 def direct_vessel(table, hull=HULL_FAIRLEADS, env=None, initial=None, options=None) -> Vessel:
     """The same vessel built directly (the mapping written out, independent of the adapter)."""
     initial = initial or {}
-    state = VesselState(**{s: initial.get(f"initial_{n}", 0.0) for n, s in (
-        ("x", "x"), ("y", "y"), ("z", "heave"), ("roll", "roll"), ("pitch", "pitch"),
-        ("yaw", "psi"), ("u", "u"), ("v", "v"), ("r", "r"), ("heave_rate", "heave_rate"),
-        ("roll_rate", "roll_rate"), ("pitch_rate", "pitch_rate"))})
+    state = VesselState(**{n: initial.get(f"initial_{n}", 0.0) for n in (
+        "x", "y", "z", "roll", "pitch", "yaw", "u", "v", "r", "heave_rate", "roll_rate",
+        "pitch_rate")})
     options = dict(options or {})
     ramp_directions = options.pop("ramp_directions", False)
     fl = np.array([ESSO.fairlead_from_hull(*p) for p in hull]).reshape(-1, 3)
@@ -78,16 +77,14 @@ def direct_vessel(table, hull=HULL_FAIRLEADS, env=None, initial=None, options=No
 
 def direct_outputs(v: Vessel, names: list[str]) -> np.ndarray:
     """Every Real output of the FMU, by name, from the Vessel's public API."""
-    out = dict(v.outputs())
-    s = v.state
-    out.update(heave_rate=s.heave_rate, roll_rate=s.roll_rate, pitch_rate=s.pitch_rate)
+    out = dataclasses.asdict(v.state)
     for k in range(12):
         for c, ax in enumerate("xyz"):
             used = k < v.n_fairleads
             out[f"fairlead{k + 1}_{ax}"] = v.fairlead_positions[k, c] if used else 0.0
             out[f"fairlead{k + 1}_v{ax}"] = v.fairlead_velocities[k, c] if used else 0.0
     loads = v.loads
-    for name in LOAD_NAMES:
+    for name in ("hull", "wind", "drift", "mooring"):
         for c, ax in enumerate("XYN"):
             out[f"{ax}_{name}"] = loads[name][c]
     for c, what in enumerate(("F_heave", "K_roll", "M_pitch")):
@@ -348,7 +345,7 @@ def test_simulate_fmu_runs_the_default_vessel_without_strings(fmu_path):
         v.step(0.1 * k, 0.1)
     assert res["time"][-1] == pytest.approx(20.0)
     assert res["u"][-1] < 0.0  # head current pushes the vessel astern
-    assert res["x"][-1] == pytest.approx(v.outputs()["x"], rel=1e-12)
+    assert res["x"][-1] == pytest.approx(v.outputs["x"], rel=1e-12)
 
 
 def test_libcosimpy_gives_the_fmpy_results(fmu_path, unzipped, table):
@@ -391,16 +388,17 @@ def test_libcosimpy_gives_the_fmpy_results(fmu_path, unzipped, table):
     ref.close()
 
 
-def test_the_vessel_buffer_views_are_live_and_read_only(table):
-    """The adapter's fast output path reads Vessel.state_vector and Vessel.load_record."""
+def test_the_vessel_output_view_is_live_and_read_only(table):
+    """The adapter's fast output path reads Vessel.outputs.array (no copy, updated in place)."""
     v = direct_vessel(table, HULL_FAIRLEADS, ENV, INITIAL, OPTIONS)
-    sv, lr = v.state_vector, v.load_record
+    view = v.outputs.array
     v.step(0.0, DT, force_history(0.0))
-    np.testing.assert_array_equal(sv, v.get_state()[1:])
-    np.testing.assert_array_equal(lr[9:12], v.loads["mooring"])
-    for view in (sv, lr):
-        with pytest.raises(ValueError):
-            view[0] = 1.0
+    np.testing.assert_array_equal(view, v.get_state().values)
+    np.testing.assert_array_equal(view[:12], v.state.to_array())
+    idx = [v.outputs.index(f"{ax}_mooring") for ax in "XYN"]
+    np.testing.assert_array_equal(view[idx], v.loads["mooring"])
+    with pytest.raises(ValueError):
+        view[0] = 1.0
 
 
 def test_simulate_fmu_twice_in_a_row_runs_the_default_vessel_again(fmu_path):
@@ -419,3 +417,19 @@ def test_simulate_fmu_twice_in_a_row_runs_the_default_vessel_again(fmu_path):
     for res in runs[1:]:
         assert np.array_equal(res["u"], runs[0]["u"])
     assert path_lengths[2] == path_lengths[1]
+
+
+def test_the_fmu_variables_are_the_declaration(fmu_path):
+    """One FMI variable per declared variable (per-fairlead ones for fairleads 1..12), in
+    declaration order, with its unit and role; the outputs' value references are those of
+    Vessel.outputs, then the fairleads."""
+    from moorcosim.interface import expand
+    from moorcosim.vessel import VESSEL
+
+    md = read_model_description(str(fmu_path))
+    got = [(v.name, v.causality, v.type, v.unit or "") for v in md.modelVariables]
+    role = {"parameter": "parameter", "input": "input", "output": "output", "state": "output"}
+    assert got == [(v.name, role[v.role], v.type, v.unit) for v in expand(VESSEL, 12)]
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    v = direct_vessel(None, [])
+    assert outputs[:len(v.outputs)] == list(v.outputs.names)

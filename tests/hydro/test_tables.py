@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from moorcosim.cli import main as cli_main
 from moorcosim.constants import GRAVITY
 from moorcosim.hydro.geometry import load_offsets
 from moorcosim.hydro.tables import (
@@ -24,6 +23,7 @@ from moorcosim.hydro.tables import (
     write_tables,
 )
 from moorcosim.shipped import shipped_file
+from moorcosim_orchestrator.cli import main as cli_main
 
 BOX = str(shipped_file("hulls", "box_barge.toml"))
 RHO = 1025.0

@@ -12,6 +12,7 @@ from moorcosim.constants import GRAVITY
 from moorcosim.errors import ConvergenceError, InputError
 from moorcosim.mooring import MooringLine, line_from_dict
 from moorcosim.mooring.catenary import CatenaryLine, solve_catenary
+from moorcosim.mooring.mesh import ELEM, NODE
 from moorcosim.mooring.prescribed import CircularMotion, drive
 
 DT = 0.01
@@ -44,12 +45,12 @@ def test_lumped_statics_is_a_force_balance():
     """At every free node: tensions, weight and (on the seabed) an upward reaction balance."""
     ml = MooringLine(line_from_dict(line_dict("table42")))
     r, T = ml.positions, ml.tensions
-    W = ml.mesh.node[:, 7]
+    W = ml.mesh.node[:, NODE.weight]
     d = np.diff(r, axis=0)
     length = np.linalg.norm(d, axis=1)
     t = d / length[:, None]
-    l0 = ml.mesh.elem[:, 0]
-    EA = ml.mesh.elem[:, 1]
+    l0 = ml.mesh.elem[:, ELEM.l0]
+    EA = ml.mesh.elem[:, ELEM.ea]
     np.testing.assert_allclose(length, l0 * (1 + T / EA), rtol=1e-9)
     net = T[1:, None] * t[1:] - T[:-1, None] * t[:-1]
     net[:, 2] -= W[1:-1]
@@ -321,7 +322,7 @@ def test_state_roundtrip_reproduces_the_trajectory_exactly():
 
 def test_submerged_weight_uses_the_material_density():
     ml = MooringLine(line_from_dict(line_dict("table41_single")))
-    total = ml.mesh.node[:, 7].sum()
+    total = ml.mesh.node[:, NODE.weight].sum()
     assert total == pytest.approx(1595.0 * 299.8 * GRAVITY * (1 - 1025 / 7850), rel=1e-12)
 
 

@@ -19,6 +19,7 @@ from moorcosim.mooring import (
     place_anchor,
     solve_lumped_statics,
 )
+from moorcosim.mooring.mesh import NODE
 from moorcosim.mooring.prescribed import drive
 from moorcosim.mooring.seabed import holding_force
 
@@ -117,7 +118,7 @@ def test_buoy_holds_the_line_where_moorpy_puts_it():
     r, T = ml.positions, ml.tensions
     dz = np.diff(r[:, 2])
     vert = T * dz / np.linalg.norm(np.diff(r, axis=0), axis=1)
-    node_weight = ml.mesh.node[j, 7]  # half elements minus the buoy's lift
+    node_weight = ml.mesh.node[j, NODE.weight]  # half elements minus the buoy's lift
     assert vert[j] - vert[j - 1] == pytest.approx(node_weight, rel=1e-6)
     half_elements = 0.5 * (1200.0 / 60 + 395.0 / 20)
     assert node_weight == pytest.approx(seg["mass_per_length"] * GRAVITY * (1 - 1025 / 7850)
@@ -135,7 +136,7 @@ def _dragging_anchor_run():
     rec = []
 
     def watch(k, t):
-        rec.append((t, ml.output("anchor_pull"), ml.output("holding"), *ml.anchor_position,
+        rec.append((t, ml.output("anchor_pull"), ml.output("holding_force"), *ml.anchor_position,
                     ml.anchor_moving, ml.laid_length, ml.positions[1, 2] - ml.positions[0, 2],
                     np.linalg.norm(ml.positions[1] - ml.positions[0])))
 

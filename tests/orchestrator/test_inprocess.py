@@ -105,8 +105,9 @@ def test_ctrl_c_midway_leaves_the_partial_results(tmp_path):
     where it stopped; the command exits non-zero."""
     path = write_case(tmp_path, duration=3000.0)
     env = {**os.environ, "MOORCOSIM_FLUSH_SECONDS": "1"}
-    proc = subprocess.Popen([sys.executable, "-m", "moorcosim.cli", "run", str(path), "--mode",
-                             "inprocess", "--out", str(tmp_path / "out"), "--quiet"],
+    proc = subprocess.Popen([sys.executable, "-m", "moorcosim_orchestrator.cli", "run",
+                             str(path), "--mode", "inprocess", "--out", str(tmp_path / "out"),
+                             "--quiet"],
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     nc = tmp_path / "out" / "timeseries.nc"
     deadline = time.monotonic() + 120

@@ -181,7 +181,7 @@ def test_bad_sweep_files_name_the_key(tmp_path, text, key, words):
 
 
 def test_command_line_lists_the_cases_and_rejects_bad_files(tmp_path, capsys):
-    from moorcosim.cli import main
+    from moorcosim_orchestrator.cli import main
 
     write_case(tmp_path, name="base", duration=20.0)
     p = sweep_file(tmp_path, 'base = "base.toml"\n[axes]\n"environment.wind_speed" = [1.0, 2.0]')

@@ -23,7 +23,7 @@ def kin(state: VesselState, z_G: float = -7.0):
 
 def test_pure_yaw_rotates_the_fairleads_about_G():
     """Turned 90 deg to port, the bow fairlead (160 m ahead) lies 160 m along +y."""
-    pos, _ = kin(VesselState(x=10.0, y=-5.0, psi=math.pi / 2))
+    pos, _ = kin(VesselState(x=10.0, y=-5.0, yaw=math.pi / 2))
     assert pos[0] == pytest.approx([10.0, 155.0, -22.0], abs=1e-12)
     assert pos[1] == pytest.approx([10.0 + 26.5, -5.0, -22.0], abs=1e-12)
 
@@ -40,7 +40,7 @@ def test_pitch_bow_down_and_roll_port_up():
 
 
 def test_rigid_distances_are_kept_at_large_angles():
-    s = VesselState(x=3.0, y=4.0, psi=2.5, heave=1.0, roll=0.2, pitch=-0.15)
+    s = VesselState(x=3.0, y=4.0, yaw=2.5, z=1.0, roll=0.2, pitch=-0.15)
     pos, _ = kin(s)
     for i in range(3):
         for j in range(i):
@@ -52,8 +52,8 @@ def test_rigid_distances_are_kept_at_large_angles():
 
 def test_velocity_is_the_time_derivative_of_position():
     """Constant rates: central differences of the positions give the velocities."""
-    s0 = dict(x=1.0, y=2.0, psi=0.4, heave=0.3, roll=0.05, pitch=-0.03)
-    rates = dict(psi=0.002, heave=0.1, roll=-0.01, pitch=0.02)
+    s0 = dict(x=1.0, y=2.0, yaw=0.4, z=0.3, roll=0.05, pitch=-0.03)
+    rates = dict(yaw=0.002, z=0.1, roll=-0.01, pitch=0.02)
     u_e = np.array([0.7, -0.2])  # earth velocity of G, held constant
 
     def at(t):
@@ -62,9 +62,9 @@ def test_velocity_is_the_time_derivative_of_position():
             d[k] = s0[k] + r * t
         d["x"] = s0["x"] + u_e[0] * t
         d["y"] = s0["y"] + u_e[1] * t
-        c, s = math.cos(d["psi"]), math.sin(d["psi"])
+        c, s = math.cos(d["yaw"]), math.sin(d["yaw"])
         d["u"], d["v"] = c * u_e[0] + s * u_e[1], -s * u_e[0] + c * u_e[1]
-        d["r"], d["heave_rate"] = rates["psi"], rates["heave"]
+        d["r"], d["heave_rate"] = rates["yaw"], rates["z"]
         d["roll_rate"], d["pitch_rate"] = rates["roll"], rates["pitch"]
         return VesselState(**d)
 

@@ -29,7 +29,7 @@ def test_head_current_pushes_the_vessel_astern(esso):  # noqa: F811
     assert v.loads["hull"][0] < 0.0
     s = settle(v)
     assert s.u < 0.0 and s.x < 0.0
-    assert abs(s.y) < 1e-9 and abs(s.psi) < 1e-12
+    assert abs(s.y) < 1e-9 and abs(s.yaw) < 1e-12
 
 
 def test_head_wind_pushes_the_vessel_astern(esso):  # noqa: F811
@@ -60,7 +60,7 @@ def test_current_from_the_port_bow_turns_the_bow_away_from_it(esso):  # noqa: F8
     assert np.sign(N) == np.sign(munk) == -1.0
     assert v.loads["hull"][1] < 0.0  # and pushed to starboard
     s = settle(v)
-    assert s.r < 0.0 and s.psi < 0.0
+    assert s.r < 0.0 and s.yaw < 0.0
 
 
 def test_wind_from_port_pushes_the_vessel_to_starboard(esso):  # noqa: F811
@@ -75,7 +75,7 @@ def test_a_line_to_an_anchor_ahead_pulls_the_vessel_forward(esso):  # noqa: F811
     s = settle(v, forces=F)
     assert v.loads["mooring"][0] == pytest.approx(1.0e6)
     assert s.u > 0.0 and s.x > 0.0
-    assert abs(s.y) < 1e-9 and abs(s.psi) < 1e-12
+    assert abs(s.y) < 1e-9 and abs(s.yaw) < 1e-12
 
 
 def test_a_forward_pull_on_the_port_side_turns_the_bow_to_starboard(esso):  # noqa: F811
@@ -99,7 +99,7 @@ def test_a_line_pulling_the_bow_to_port_turns_it_to_port(esso):  # noqa: F811
 def test_mooring_force_is_earth_fixed(esso):  # noqa: F811
     """The fairlead force is given in the earth frame: on a vessel turned 90 deg to port a
     pull toward +x (earth) acts toward starboard in the body (Y_T < 0)."""
-    v = Vessel(esso, fairleads=[[0.0, 0.0, 0.0]], initial_state=VesselState(psi=math.pi / 2))
+    v = Vessel(esso, fairleads=[[0.0, 0.0, 0.0]], initial_state=VesselState(yaw=math.pi / 2))
     v.evaluate(np.array([[1.0e6, 0.0, 0.0]]))
     assert v.loads["mooring"] == pytest.approx([0.0, -1.0e6, 0.0], abs=1e-6)
 
@@ -112,13 +112,13 @@ def test_mooring_3d_puts_the_vertical_pull_on_heave_and_trim(esso, table_path): 
     s = v.settle_vertical(F)
     C = v.coefficients.C
     q = np.linalg.solve(C, [-2.0e6, 0.0, -150.0 * -2.0e6])
-    assert (s.heave, s.roll, s.pitch) == pytest.approx(tuple(q), rel=1e-12)
-    assert s.heave < 0.0 and s.pitch > 0.0
+    assert (s.z, s.roll, s.pitch) == pytest.approx(tuple(q), rel=1e-12)
+    assert s.z < 0.0 and s.pitch > 0.0
     pos, _ = v.evaluate(F)
     assert pos[0, 2] < esso.z_G - 15.0  # the bow fairlead went down
     # in that state the vertical accelerations vanish: stepping keeps it
     s2 = settle(v, n=20, forces=F)
-    assert (s2.heave, s2.pitch) == pytest.approx((s.heave, s.pitch), rel=1e-9)
+    assert (s2.z, s2.pitch) == pytest.approx((s.z, s.pitch), rel=1e-9)
 
 
 # ------------------------------------------------------------------ conservation and limits
@@ -140,9 +140,9 @@ def test_free_body_moves_in_a_straight_line(esso):  # noqa: F811
     settle(v, n=n, dt=dt)
     s = v.state
     t = n * dt
-    assert s.psi == pytest.approx(0.01 * t, rel=1e-12)
-    ve = np.array([s.u * math.cos(s.psi) - s.v * math.sin(s.psi),
-                   s.u * math.sin(s.psi) + s.v * math.cos(s.psi)])
+    assert s.yaw == pytest.approx(0.01 * t, rel=1e-12)
+    ve = np.array([s.u * math.cos(s.yaw) - s.v * math.sin(s.yaw),
+                   s.u * math.sin(s.yaw) + s.v * math.cos(s.yaw)])
     assert ve == pytest.approx([1.0, 0.5], rel=1e-9)
     assert (s.x, s.y) == pytest.approx((1.0 * t, 0.5 * t), rel=1e-9)
 
@@ -158,7 +158,7 @@ def test_vessel_drifting_with_the_current_feels_no_hull_force(esso):  # noqa: F8
     assert v.loads["hull"] == pytest.approx([0.0, 0.0, 0.0], abs=1e-9)
     s = settle(v, n=1000, dt=0.1)
     assert (s.x, s.y) == pytest.approx(tuple(water * 100.0), rel=1e-9)
-    assert abs(s.psi) < 1e-12
+    assert abs(s.yaw) < 1e-12
 
 
 def spring_forces(pos, pos0, k):
@@ -210,7 +210,7 @@ def run_springs(v: Vessel, pos0, k, t_skip, t_keep, dt, t0=0.0) -> np.ndarray:
         pos, _ = v.step(t0 + i * dt, dt, F)
         if i >= n1:
             s = v.state
-            out.append((s.x, s.y, s.psi))
+            out.append((s.x, s.y, s.yaw))
     return np.array(out) if out else np.zeros((0, 3))
 
 
@@ -255,17 +255,23 @@ def test_get_and_set_state_roll_back_exactly(esso, table_path):  # noqa: F811
     assert v.time == settle_from
     for k in range(5):
         v.step(settle_from + 0.1 * k, 0.1, F)
-    assert np.array_equal(v.get_state(), first[0])
+    again = v.get_state()
+    assert again.time == first[0].time
+    assert np.array_equal(again.values, first[0].values)
     assert np.array_equal(v.fairlead_positions, first[1])
 
 
 def test_outputs_are_the_fmu_variables(esso):  # noqa: F811
-    s0 = VesselState(x=1.0, y=2.0, psi=0.3, u=0.1, v=0.2, r=0.01, heave=0.4, roll=0.05,
+    s0 = VesselState(x=1.0, y=2.0, yaw=0.3, u=0.1, v=0.2, r=0.01, z=0.4, roll=0.05,
                      pitch=0.02)
     v = Vessel(esso, initial_state=s0)
-    out = v.outputs()
-    assert out == {"x": 1.0, "y": 2.0, "z": 0.4, "roll": 0.05, "pitch": 0.02, "yaw": 0.3,
-                   "u": 0.1, "v": 0.2, "r": 0.01}
+    out = v.outputs
+    assert {n: out[n] for n in ("x", "y", "z", "roll", "pitch", "yaw", "u", "v", "r")} == {
+        "x": 1.0, "y": 2.0, "z": 0.4, "roll": 0.05, "pitch": 0.02, "yaw": 0.3, "u": 0.1,
+        "v": 0.2, "r": 0.01}
+    assert out.array.flags.writeable is False
+    with pytest.raises(AttributeError):
+        out.x = 2.0
 
 
 def test_bad_forces_are_refused_and_the_state_kept(esso):  # noqa: F811
@@ -277,14 +283,16 @@ def test_bad_forces_are_refused_and_the_state_kept(esso):  # noqa: F811
         v.step(0.0, 0.1, np.zeros((2, 3)))
     with pytest.raises(InputError, match="dt"):
         v.step(0.0, 0.0, np.zeros((1, 3)))
-    assert np.array_equal(v.get_state(), before)
+    with pytest.raises(InputError, match="the vessel's time"):
+        v.step(0.5, 0.1, np.zeros((1, 3)))
+    assert np.array_equal(v.get_state().values, before.values)
 
 
 def test_blow_up_raises_instead_of_returning_nan(esso):  # noqa: F811
     v = Vessel(esso, fairleads=[[150.0, 0.0, -15.0]])
     with pytest.raises(MoorcosimError, match="non-finite"):
         v.step(0.0, 0.1, np.array([[1e308, 1e308, 0.0]]))
-    assert np.all(np.isfinite(v.get_state()))
+    assert np.all(np.isfinite(v.get_state().values))
 
 
 def test_bad_parameters_name_the_key(esso):  # noqa: F811

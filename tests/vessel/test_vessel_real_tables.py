@@ -50,12 +50,12 @@ def test_heave_pitch_decay_is_the_exact_solution_with_the_shipped_tables():
                   [-Mi @ c.C[np.ix_(hp, hp)], -Mi @ c.B[np.ix_(hp, hp)]]])
     q0 = np.array([0.5, 0.002, 0.0, 0.0])
     v = Vessel(vd, None, Environment(wave_lambda_over_L=1.0),
-               initial_state=VesselState(heave=q0[0], pitch=q0[1]), horizontal=False)
+               initial_state=VesselState(z=q0[0], pitch=q0[1]), horizontal=False)
     for k in range(int(round(60.0 / DT))):
         v.step(k * DT, DT)
         if (k + 1) % 100 == 0:
             exact = scipy.linalg.expm(S * (k + 1) * DT) @ q0
-            assert v.state.heave == pytest.approx(exact[0], abs=1e-4 * q0[0])
+            assert v.state.z == pytest.approx(exact[0], abs=1e-4 * q0[0])
             assert v.state.pitch == pytest.approx(exact[1], abs=1e-4 * q0[1])
     ev = np.linalg.eigvals(S)
     damped = sorted(2 * math.pi / ev.imag[ev.imag > 0])

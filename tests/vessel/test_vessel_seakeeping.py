@@ -37,7 +37,7 @@ def test_free_decay_period_equals_the_natural_period(esso, table_path, dof, idx)
     C = vt.stiffness(coupled=False)[idx, idx]
     M = {"heave": esso.mass, "roll": esso.I_xx, "pitch": esso.I_yy}[dof]
     T_ref = 2 * math.pi * math.sqrt((M + A) / C)
-    init = VesselState(**{dof: 0.5 if dof == "heave" else 0.02})
+    init = VesselState(**{"z" if dof == "heave" else dof: 0.5 if dof == "heave" else 0.02})
     v = Vessel(esso, table_path, Environment(wave_lambda_over_L=lam), initial_state=init)
     dt = 0.05
     x = vt.run_decay(v, dof, dt, 6 * T_ref)
@@ -60,7 +60,7 @@ def test_coupled_heave_pitch_decay_matches_the_eigenperiods(esso, coupled_table_
     # start in the first mode shape: the response stays in it
     mode = modes[:, 0] / modes[0, 0] * 0.5
     v = Vessel(esso, coupled_table_path, Environment(wave_lambda_over_L=lam),
-               initial_state=VesselState(heave=mode[0], pitch=mode[1]))
+               initial_state=VesselState(z=mode[0], pitch=mode[1]))
     dt = 0.05
     x = vt.run_decay(v, "heave", dt, 6 * periods[0])
     assert vt.crossing_period(x, dt) == pytest.approx(periods[0], rel=0.01)
@@ -92,7 +92,7 @@ def test_regular_wave_response_equals_the_rao(esso, damped_table_path):  # noqa:
         v.step(k * dt, dt)
         if k >= n_settle:
             s = v.state
-            rec[k - n_settle] = (s.heave, s.roll, s.pitch)
+            rec[k - n_settle] = (s.z, s.roll, s.pitch)
             ts[k - n_settle] = (k + 1) * dt
     # least-squares fit x = p cos wt + q sin wt: complex amplitude p + i q (e^{-iwt} convention)
     G = np.column_stack([np.cos(w * ts), np.sin(w * ts)])
@@ -122,7 +122,7 @@ def test_lambda_outside_the_table_is_refused(esso, table_path):  # noqa: F811
 def heading_values(esso, path, psi: float, chi: float, lam: float = 1.0):  # noqa: F811
     """Wave excitation (t = 0, phase 0) and drift loads seen by a vessel at heading psi."""
     env = Environment(wave_height=2.0, wave_lambda_over_L=lam, wave_dir=chi)
-    v = Vessel(esso, path, env, initial_state=VesselState(psi=psi))
+    v = Vessel(esso, path, env, initial_state=VesselState(yaw=psi))
     return v.loads, v.relative_wave_heading
 
 

@@ -137,13 +137,15 @@ def write_table(path: Path, *, coupled: bool = False, zeta: float = 0.02,
 
 
 def run_decay(vessel, dof: str, dt: float, duration: float) -> np.ndarray:
-    """The time history of one state variable of a vessel stepped without loads."""
+    """The time history of one degree of freedom (heave, roll, pitch: the states z, roll,
+    pitch) of a vessel stepped without loads."""
+    name = "z" if dof == "heave" else dof
     n = int(round(duration / dt))
     out = np.empty(n + 1)
-    out[0] = getattr(vessel.state, dof)
+    out[0] = getattr(vessel.state, name)
     for k in range(n):
         vessel.step(k * dt, dt)
-        out[k + 1] = getattr(vessel.state, dof)
+        out[k + 1] = getattr(vessel.state, name)
     return out
 
 

@@ -303,8 +303,6 @@ def case_from_dict(data: dict, *, source: str = "<case>", base: Path | None = No
     env = _environment_spec(r, data)
     sim = _simulation_spec(r, data)
     lines = _line_specs(r, data, base)
-    if len(lines) > 12:
-        raise r.fail("lines", f"{len(lines)} lines", "the vessel FMU takes at most 12")
     return Case(name=name, vessel=vessel, environment=env, simulation=sim, lines=tuple(lines),
                 description=r.string(data, "description", ""),
                 source=r.string(data, "source", ""), path=source, raw=data)

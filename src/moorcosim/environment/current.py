@@ -2,8 +2,8 @@
 
 The speed follows the 1/7 power law of eq. 3.7, v(z) = V_c (1 - z_d/D_w)^(1/7) with z_d the
 depth below the surface; in the project's earth frame (z up, 0 at the surface) that is
-v(z) = V_c ((D_w + z)/D_w)^(1/7). The direction is the one the current comes FROM (DESIGN.md),
-so the water moves toward dir + pi.
+v(z) = V_c ((D_w + z)/D_w)^(1/7). The direction is the one the current comes FROM
+(docs/conventions.md), so the water moves toward dir + pi.
 """
 
 from __future__ import annotations

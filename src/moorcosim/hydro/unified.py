@@ -184,7 +184,7 @@ def _ring_spectra(n: int, h: float, radii: tuple[float, ...], pad: float, oversa
                   ) -> np.ndarray:
     """(n_radii, nf) FFT of a hat times dA(l R) for each radius (frequency-independent;
     read-only, cached per hull)."""
-    ell, fhat, _, _ = _fft_grid(n, h, pad)
+    ell, fhat, _, _ = _fft_grid_cached(n, float(h), float(pad), oversample)
     out = np.array([fhat * ring_correction(ell, r) for r in radii])
     out.setflags(write=False)
     return out

@@ -1,6 +1,8 @@
-"""Mooring lines: line files, catenary statics, lumped-mass dynamics (thesis ch. 3-4)."""
+"""Mooring lines: line files, catenary statics, lumped-mass dynamics (thesis ch. 3-4); the
+line's variables: ``interface.toml``."""
 
 from .catenary import CatenaryLine, CatenarySolution, solve_catenary, solve_for_pretension
+from .interface import LINE
 from .line import LineState, MooringLine, place_anchor
 from .linefile import Joint, LineDefinition, Segment, line_from_dict, load_line
 from .lumped_statics import solve_lumped_statics
@@ -9,6 +11,7 @@ from .mesh import build_mesh
 __all__ = [
     "CatenaryLine",
     "CatenarySolution",
+    "LINE",
     "Joint",
     "LineDefinition",
     "LineState",

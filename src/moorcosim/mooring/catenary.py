@@ -146,6 +146,11 @@ class CatenaryError(InputError):
     """The statics cannot represent the requested state (say why)."""
 
 
+class SlackLineError(CatenaryError):
+    """The fairlead is closer to the anchor than the line can lie straight on the seabed:
+    the line would be slack."""
+
+
 def _log1p_ratio(u: float) -> float:
     """log(1 + u)/u, exact near 0."""
     if abs(u) < 1e-8:
@@ -172,7 +177,7 @@ def _piece_extent(s: float, w: float, EA: float, H: float, V_lo: float, laid: bo
     return dx, dz
 
 
-def _pieces(line: CatenaryLine, H: float, VF: float, strict: bool = False
+def _pieces(line: CatenaryLine, VF: float, strict: bool = False
             ) -> tuple[list[Piece], float]:
     """Walk down from the fairlead (see the module docstring); returns pieces and V_anchor.
 
@@ -230,7 +235,7 @@ def _pieces(line: CatenaryLine, H: float, VF: float, strict: bool = False
 
 def extent(line: CatenaryLine, H: float, VF: float) -> tuple[float, float]:
     """(X, Z) of the fairlead relative to the anchor for tensions H, V_F."""
-    pieces, _ = _pieces(line, H, VF)
+    pieces, _ = _pieces(line, VF)
     X = Z = 0.0
     for p in pieces:
         dx, dz = _piece_extent(p.length, line.w[p.segment], line.EA[p.segment], H, p.V_lo,
@@ -241,7 +246,7 @@ def extent(line: CatenaryLine, H: float, VF: float) -> tuple[float, float]:
 
 
 def _solution(line: CatenaryLine, H: float, VF: float) -> CatenarySolution:
-    pieces, V_anchor = _pieces(line, H, VF, strict=True)
+    pieces, V_anchor = _pieces(line, VF, strict=True)
     X, Z = extent(line, H, VF)
     laid = sum(p.length for p in pieces if p.laid)
     return CatenarySolution(line=line, H=H, V_fairlead=VF, V_anchor=V_anchor, X=X, Z=Z,
@@ -278,9 +283,9 @@ def solve_catenary(line: CatenaryLine, X: float, Z: float) -> CatenarySolution:
     scale = max(abs(line.total_weight), 1.0)
     lo = 1e-9 * scale
     if x_of_h(lo) > 0.0:
-        raise CatenaryError("anchor-fairlead distance", X,
-                            "the line is slack: the fairlead is closer to the anchor than the "
-                            "line can lie straight on the seabed")
+        raise SlackLineError("anchor-fairlead distance", X,
+                             "the line is slack: the fairlead is closer to the anchor than the "
+                             "line can lie straight on the seabed")
     hi = scale
     h_max = 10.0 * max(line.EA)  # beyond this the line would stretch by more than 10x
     while x_of_h(hi) <= 0.0:

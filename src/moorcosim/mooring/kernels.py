@@ -55,145 +55,236 @@ from numba import njit
 
 from ..environment.current import power_law_speed
 from ..environment.ramp import ramp_factor
-from .mesh import (
-    EP_EA,
-    EP_L0,
-    EP_W,
-    NP_AISO,
-    NP_AN,
-    NP_AT,
-    NP_CDISO,
-    NP_CDN,
-    NP_CDT,
-    NP_INV_MN,
-    NP_INV_MT,
-    NP_MASS,
-    NP_WEIGHT,
-)
+from ..interface import layout
+from ..jit import guard_cache
+from .interface import OUT
+from .mesh import ELEM, NODE
 
-# ---- params: float64 vector of settings (indices) ------------------------------------------
-PA_DEPTH = 0
-PA_CURRENT_SPEED = 1  # surface speed, m/s
-PA_CURRENT_COS = 2  # cos/sin of the direction the current comes from
-PA_CURRENT_SIN = 3
-PA_RAMP_TIME = 4
-PA_TOL = 5  # relative length residual of the constraints
-PA_POS_TOL = 6  # m, fixed-point tolerance of the coefficient re-evaluation
-PA_MAX_ITER = 7
-PA_FRICTION_VELOCITY = 8
-PA_PLANAR = 9  # 1.0: 2-D mode, motion only in the vertical plane with horizontal unit (ex, ey)
-PA_PLANE_EX = 10
-PA_PLANE_EY = 11
-PA_ANCHOR_FIXED = 12
-PA_ANCHOR_MASS = 13  # anchor mass + added mass, kg
-PA_ANCHOR_DAMPING = 14  # D_A, N s/m
-PA_ANCHOR_GRIP = 15  # W_A * lambda_a (weight in water times grip factor), N
-PA_LAMBDA_C = 16
-PA_ALLOW_COMPRESSION = 17
-PA_MAX_REDO = 18  # re-solves of one step after active-set changes
-PA_MAX_REACH = 19  # m: a fairlead farther than this from the anchor is an absurd input
-N_PARAMS = 20
+# ---- the kernel's arrays: index constants by name (moorcosim.interface.layout) ------------
+PA = layout("LineParams", [
+    "depth",
+    "current_speed",  # surface speed, m/s
+    "current_cos",  # cos/sin of the direction the current comes from
+    "current_sin",
+    "ramp_time",
+    "tol",  # relative length residual of the constraints
+    "pos_tol",  # m, fixed-point tolerance of the coefficient re-evaluation
+    "max_iter",
+    "friction_velocity",
+    "planar",  # 1.0: 2-D mode, motion only in the vertical plane with horizontal unit (ex, ey)
+    "plane_ex",
+    "plane_ey",
+    "anchor_fixed",
+    "anchor_mass",  # anchor mass + added mass, kg
+    "anchor_damping",  # D_A, N s/m
+    "anchor_grip",  # W_A * lambda_a (weight in water times grip factor), N
+    "lambda_c",
+    "allow_compression",
+    "max_redo",  # re-solves of one step after active-set changes
+    "max_reach",  # m: a fairlead farther than this from the anchor is an absurd input
+])
+"""``params``: float64 vector of settings, written once by ``MooringLine``."""
 
-# ---- istate: int64 vector ------------------------------------------------------------------
-# [0:nn] contact flags, [nn:nn+ne] slack flags, then IS_* at offset nn+ne
-IS_ANCHOR_MOVING = 0
-IS_LAST_ITER = 1
-IS_STATUS = 2
-IS_FAIL_ELEMENT = 3
-N_ISTATE_EXTRA = 4
+IS = layout("LineIntState", ["anchor_moving", "last_iter", "status", "fail_element"])
+"""``istate``: int64 vector, [0:nn] contact flags, [nn:nn+ne] slack flags, then these fields
+at offset nn + ne."""
 
-# ---- fstate: float64 vector ----------------------------------------------------------------
-FS_TIME = 0
-FS_RESIDUAL = 1
-N_FSTATE = 2
+FS = layout("LineFloatState", ["time", "residual"])
+"""``fstate``: float64 vector."""
 
-# ---- out: float64 vector of outputs ---------------------------------------------------------
-OUT_FX = 0  # force on the vessel at the fairlead, N
-OUT_FY = 1
-OUT_FZ = 2
-OUT_T_FAIRLEAD = 3  # magnitude of that force, N
-OUT_T_ANCHOR = 4  # tension of the element at the anchor, N
-OUT_ANCHOR_X = 5
-OUT_ANCHOR_Y = 6
-OUT_LAID_LENGTH = 7  # unstretched length of elements with both nodes on the seabed, m
-OUT_TOUCHDOWN_X = 8
-OUT_TOUCHDOWN_Y = 9
-OUT_ITERATIONS = 10  # Newton iterations of the hardest internal step of the last call
-OUT_RESIDUAL = 11  # final relative constraint residual
-OUT_HOLDING = 12  # anchor holding force P_A (eq. 3.49), N
-OUT_ANCHOR_PULL = 13  # horizontal pull of the line on the anchor, N
-N_OUT = 14
+W3 = layout("LineVectorWork", [
+    "hist",  # 5/2 r^n - 2 r^{n-1} + 1/2 r^{n-2}
+    "a",
+    "b",
+    "g",
+    "p",  # positions of the last Newton pass
+    "te",  # element unit vectors (first ne rows)
+    "rn",  # current estimate of the new positions
+    "f",  # external force per node (drag, weight, friction)
+    "d",  # element vectors r_{e+1} - r_e of the last Newton pass
+])
+"""Vector work rows, array shape (W3.size, nn, 3)."""
+
+W1 = layout("LineScalarWork", [
+    "rhs",
+    "cp",
+    "dp",
+    "t",  # tension iterate
+    "cur",  # current speed at each node
+])
+"""Scalar work rows, array shape (W1.size, nn)."""
 
 STATUS_OK = 0
 STATUS_NO_CONVERGENCE = 1
 STATUS_NOT_FINITE = 2
 STATUS_BAD_INPUT = 3  # non-finite fairlead input, below the seabed, or out of reach
 
-# ---- work arrays ---------------------------------------------------------------------------
-# vec work (W3, shape (N_W3, nn, 3)) and scalar work (W1, shape (N_W1, nn))
-W3_HIST = 0
-W3_A = 1
-W3_B = 2
-W3_G = 3
-W3_P = 4
-W3_TE = 5  # element unit vectors (first ne rows)
-W3_RN = 6  # current estimate of the new positions
-W3_F = 7  # external force per node (drag, weight, friction)
-W3_D = 8  # element vectors r_{e+1} - r_e of the last Newton pass
-N_W3 = 9
-W1_RHS = 0
-W1_CP = 1
-W1_DP = 2
-W1_T = 3  # tension iterate
-W1_CUR = 4  # current speed at each node
-N_W1 = 5
-
 # numpy error model: no zero-division checks in the hot loops; fastmath without the
 # no-NaN/no-Inf assumptions, so that the NaN checks below still work.
 JIT = {"cache": True, "error_model": "numpy",
        "fastmath": {"nsz", "arcp", "contract", "afn", "reassoc"}}
+INLINE = {**JIT, "inline": "always"}
 
 CONTACT_EPS = 1e-6  # m: a node counts as below the seabed when deeper than this
 ANCHOR_SLIP_VELOCITY = 0.01  # m/s: the anchor's sliding resistance is full above this speed
 
 
-@njit(**JIT, inline="always")
-def _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, k, B):
-    """Inverse of M = mn I + (mt - mn) tau tau^T (+ k I in the horizontal plane on the seabed,
-    the implicit friction term) restricted to the allowed directions.
+# ---------------------------------------------------------------- node forces (eq. 3.9-3.13)
+@njit(**INLINE)
+def _node_tangent(TE, i):
+    """tau_i: the anchor's element direction at i = 0, else the normalised mean of the two
+    adjacent element directions (eq. 3.16-3.17 without angles)."""
+    if i == 0:
+        return TE[0, 0], TE[0, 1], TE[0, 2]
+    tx = TE[i - 1, 0] + TE[i, 0]
+    ty = TE[i - 1, 1] + TE[i, 1]
+    tz = TE[i - 1, 2] + TE[i, 2]
+    nrm = math.sqrt(tx * tx + ty * ty + tz * tz)
+    if nrm > 1e-12:
+        return tx / nrm, ty / nrm, tz / nrm
+    return TE[i, 0], TE[i, 1], TE[i, 2]
 
-    mode 0: free in 3-D; 1: on the seabed (horizontal only); 2: planar (ex, ey, 0) and z;
-    3: planar and on the seabed ((ex, ey, 0) only).
+
+@njit(**INLINE)
+def _drag(node, i, ux, uy, uz, tx, ty, tz, weight):
+    """Morison drag on node i (eq. 3.9-3.12) for the velocity u relative to the water:
+    normal and tangential parts about the tangent tau, plus the isotropic drag of a clump or
+    buoy; ``weight`` (N, down) is added before the isotropic part. Returns the force (N)."""
+    ut = ux * tx + uy * ty + uz * tz
+    unx = ux - ut * tx
+    uny = uy - ut * ty
+    unz = uz - ut * tz
+    un = math.sqrt(unx * unx + uny * uny + unz * unz)
+    cdn = node[i, NODE.cdn] * un
+    cdt = node[i, NODE.cdt] * abs(ut)
+    fx = -cdn * unx - cdt * ut * tx
+    fy = -cdn * uny - cdt * ut * ty
+    fz = -cdn * unz - cdt * ut * tz - weight
+    ciso = node[i, NODE.cdiso]
+    if ciso != 0.0:
+        um = math.sqrt(ux * ux + uy * uy + uz * uz)
+        fx -= ciso * um * ux
+        fy -= ciso * um * uy
+        fz -= ciso * um * uz
+    return fx, fy, fz
+
+
+@njit(**INLINE)
+def _holding_force(params, istate, elem, sin_kappa):
+    """Anchor holding force P_A (eq. 3.49): W_A lambda_a exp(-0.05 kappa) + lambda_c times the
+    weight of the laid chain, kappa (deg) the line's angle at the anchor, from its sine."""
+    kappa = math.degrees(math.asin(min(max(sin_kappa, 0.0), 1.0)))
+    _, laid_w, _ = _laid(istate, elem)
+    return params[PA.anchor_grip] * math.exp(-0.05 * kappa) + params[PA.lambda_c] * laid_w
+
+
+@njit(**INLINE)
+def _seabed_friction(h, lam_c, vfric, fz, i, nn, Tt, TE, vx, vy):
+    """Implicit seabed friction of a contact node (eq. 3.13) as the horizontal mass term k.
+
+    Coulomb friction, lambda_c times the seabed reaction (the node's weight where the line
+    lies flat, fading to zero at lift-off), regularised below vfric: f = -c v_h with
+    c = lambda_c R / max(|v_h|, vfric). With Houbolt's v = 11/(6h) (r^{n+1} - Q) the term
+    moves into the horizontal mass as k = 11 h c / 12 (docs/mooring.md).
     """
-    if mode == 0:
-        c1 = 1.0 / mn
-        c2 = 1.0 / mt - c1
-        B[0, 0] = c1 + c2 * tx * tx
-        B[0, 1] = c2 * tx * ty
-        B[0, 2] = c2 * tx * tz
-        B[1, 0] = B[0, 1]
-        B[1, 1] = c1 + c2 * ty * ty
-        B[1, 2] = c2 * ty * tz
-        B[2, 0] = B[0, 2]
-        B[2, 1] = B[1, 2]
-        B[2, 2] = c1 + c2 * tz * tz
-        return
+    fzt = fz
+    if i < nn - 1:
+        fzt += Tt[i] * TE[i, 2]
+    if i > 0:
+        fzt -= Tt[i - 1] * TE[i - 1, 2]
+    vh = math.sqrt(vx * vx + vy * vy)
+    return 11.0 * h / 12.0 * lam_c * max(-fzt, 0.0) / max(vh, vfric)
+
+
+@njit(**INLINE)
+def _anchor_resistance(h, params, istate, elem, TE, vx, vy):
+    """Dragging anchor (eq. 3.48): its holding force P_A (eq. 3.49) resists the motion as
+    Coulomb friction regularised below ANCHOR_SLIP_VELOCITY, and D_A as damping; both
+    implicit like the line's friction (no stored direction: it follows v). Returns k."""
+    pa = _holding_force(params, istate, elem, TE[0, 2])
+    vh = math.sqrt(vx * vx + vy * vy)
+    return 11.0 * h / 12.0 * (pa / max(vh, ANCHOR_SLIP_VELOCITY) + params[PA.anchor_damping])
+
+
+@njit(**INLINE)
+def _friction_history(kf, R0, R1, R2, HIST, i):
+    """k (Q - hist) in x and y, the implicit friction's share of g (zero off the seabed):
+    Q = (18 r^n - 9 r^{n-1} + 2 r^{n-2}) / 11."""
+    if kf == 0.0:
+        return 0.0, 0.0
+    qx = kf * ((18.0 * R0[i, 0] - 9.0 * R1[i, 0] + 2.0 * R2[i, 0]) / 11.0 - HIST[i, 0])
+    qy = kf * ((18.0 * R0[i, 1] - 9.0 * R1[i, 1] + 2.0 * R2[i, 1]) / 11.0 - HIST[i, 1])
+    return qx, qy
+
+
+# ------------------------------------------------ a_i, b_i, g_i per kind of node (eq. 3.38)
+@njit(**INLINE)
+def _free_node(i, last, c, inv_mn, inv_mt, tx, ty, tz, fx, fy, fz, TE, HIST, A, Bc, G):
+    """A free node in 3-D, B = (I - tau tau^T)/m_n + tau tau^T/m_t in closed form:
+    B v = v/m_n + (1/m_t - 1/m_n) tau (tau . v) (eq. 3.19-3.21); the inverse masses of a
+    free line node are constants of the mesh."""
+    c1 = c * inv_mn
+    c2 = c * inv_mt - c1
+    s = c2 * (tx * fx + ty * fy + tz * fz)
+    G[i, 0] = HIST[i, 0] + c1 * fx + s * tx
+    G[i, 1] = HIST[i, 1] + c1 * fy + s * ty
+    G[i, 2] = HIST[i, 2] + c1 * fz + s * tz
+    if last:
+        A[i, 0] = A[i, 1] = A[i, 2] = 0.0
+    else:
+        s = c2 * (tx * TE[i, 0] + ty * TE[i, 1] + tz * TE[i, 2])
+        A[i, 0] = c1 * TE[i, 0] + s * tx
+        A[i, 1] = c1 * TE[i, 1] + s * ty
+        A[i, 2] = c1 * TE[i, 2] + s * tz
+    if i == 0:
+        Bc[i, 0] = Bc[i, 1] = Bc[i, 2] = 0.0
+    else:
+        s = c2 * (tx * TE[i - 1, 0] + ty * TE[i - 1, 1] + tz * TE[i - 1, 2])
+        Bc[i, 0] = c1 * TE[i - 1, 0] + s * tx
+        Bc[i, 1] = c1 * TE[i - 1, 1] + s * ty
+        Bc[i, 2] = c1 * TE[i - 1, 2] + s * tz
+
+
+@njit(**INLINE)
+def _seabed_node(i, last, c, mn, mt, kf, tx, ty, fx, fy, qx, qy, zbed, TE, HIST, A, Bc, G):
+    """A node on the seabed in 3-D: only its horizontal motion is free, with the implicit
+    friction k in the horizontal mass. S = (m_n + k) I + (m_t - m_n) tau_h tau_h^T, inverted
+    by Sherman-Morrison: S^-1 v = v/m1 - d tau_h (tau_h . v), m1 = m_n + k,
+    d = (m_t - m_n) / (m1 (m1 + (m_t - m_n) |tau_h|^2)); z stays on the seabed."""
+    m1 = mn + kf
+    dmn = mt - mn
+    dd = dmn / (m1 * (m1 + dmn * (tx * tx + ty * ty)))
+    ic = 1.0 / m1
+    vx_ = c * fx + qx
+    vy_ = c * fy + qy
+    s = dd * (tx * vx_ + ty * vy_)
+    G[i, 0] = HIST[i, 0] + ic * vx_ - s * tx
+    G[i, 1] = HIST[i, 1] + ic * vy_ - s * ty
+    G[i, 2] = zbed
+    if last:
+        A[i, 0] = A[i, 1] = A[i, 2] = 0.0
+    else:
+        s = dd * (tx * TE[i, 0] + ty * TE[i, 1])
+        A[i, 0] = c * (ic * TE[i, 0] - s * tx)
+        A[i, 1] = c * (ic * TE[i, 1] - s * ty)
+        A[i, 2] = 0.0
+    if i == 0:
+        Bc[i, 0] = Bc[i, 1] = Bc[i, 2] = 0.0
+    else:
+        s = dd * (tx * TE[i - 1, 0] + ty * TE[i - 1, 1])
+        Bc[i, 0] = c * (ic * TE[i - 1, 0] - s * tx)
+        Bc[i, 1] = c * (ic * TE[i - 1, 1] - s * ty)
+        Bc[i, 2] = 0.0
+
+
+@njit(**INLINE)
+def _inv_mass(mn, mt, tx, ty, tz, contact, ex, ey, k, B):
+    """Inverse of M = mn I + (mt - mn) tau tau^T restricted to the plane of the 2-D line
+    (q1 = (ex, ey, 0) and z; on the seabed q1 only, with k added: the implicit friction),
+    B = Q (Q^T M Q)^-1 Q^T."""
     dm = mt - mn
-    if mode == 1:
-        # 2x2 block in x, y
-        s00 = mn + k + dm * tx * tx
-        s01 = dm * tx * ty
-        s11 = mn + k + dm * ty * ty
-        det = s00 * s11 - s01 * s01
-        B[0, 0] = s11 / det
-        B[0, 1] = -s01 / det
-        B[1, 0] = -s01 / det
-        B[1, 1] = s00 / det
-        B[0, 2] = B[1, 2] = B[2, 0] = B[2, 1] = B[2, 2] = 0.0
-        return
-    th = tx * ex + ty * ey  # tau . q1 with q1 = (ex, ey, 0)
-    if mode == 2:
-        # q1 = (ex, ey, 0), q2 = (0, 0, 1)
+    th = tx * ex + ty * ey  # tau . q1
+    if not contact:
         s00 = mn + dm * th * th
         s01 = dm * th * tz
         s11 = mn + dm * tz * tz
@@ -219,6 +310,49 @@ def _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, k, B):
     B[0, 2] = B[1, 2] = B[2, 0] = B[2, 1] = B[2, 2] = 0.0
 
 
+@njit(**INLINE)
+def _planar_node(i, last, c, Bm, fx, fy, fz, qx, qy, contact, zbed, TE, HIST, A, Bc, G):
+    """A node of the 2-D line (thesis 4.5) with its inverse mass Bm (``_inv_mass``):
+    g = hist + B (c f + k (Q - hist)), a = c B t_i, b = c B t_{i-1}."""
+    for k in range(3):
+        bf = Bm[k, 0] * (c * fx + qx) + Bm[k, 1] * (c * fy + qy) + Bm[k, 2] * c * fz
+        G[i, k] = HIST[i, k] + bf
+        if not last:
+            A[i, k] = c * (Bm[k, 0] * TE[i, 0] + Bm[k, 1] * TE[i, 1] + Bm[k, 2] * TE[i, 2])
+        else:
+            A[i, k] = 0.0
+        if i > 0:
+            Bc[i, k] = c * (Bm[k, 0] * TE[i - 1, 0] + Bm[k, 1] * TE[i - 1, 1]
+                            + Bm[k, 2] * TE[i - 1, 2])
+        else:
+            Bc[i, k] = 0.0
+    if contact:
+        G[i, 2] = zbed
+
+
+@njit(**INLINE)
+def _prescribed_node(i, target, A, Bc, G):
+    """The fairlead (at its input position) or a holding anchor (where it is): g = target,
+    a = b = 0."""
+    for k in range(3):
+        A[i, k] = 0.0
+        Bc[i, k] = 0.0
+        G[i, k] = target[k]
+
+
+@njit(**INLINE)
+def _element_directions(RN, TE):
+    """Unit vectors t_e of the elements at the estimate RN."""
+    for e in range(RN.shape[0] - 1):
+        dx = RN[e + 1, 0] - RN[e, 0]
+        dy = RN[e + 1, 1] - RN[e, 1]
+        dz = RN[e + 1, 2] - RN[e, 2]
+        inv = 1.0 / math.sqrt(dx * dx + dy * dy + dz * dz)
+        TE[e, 0] = dx * inv
+        TE[e, 1] = dy * inv
+        TE[e, 2] = dz * inv
+
+
 @njit(**JIT)
 def _laid(istate, elem):
     """Laid part, contiguous from the anchor: (unstretched length, weight in water, last node)."""
@@ -228,8 +362,8 @@ def _laid(istate, elem):
     td = 0
     for e in range(ne):
         if (e == 0 or istate[e] == 1) and istate[e + 1] == 1:
-            length += elem[e, EP_L0]
-            weight += elem[e, EP_W] * elem[e, EP_L0]
+            length += elem[e, ELEM.l0]
+            weight += elem[e, ELEM.w] * elem[e, ELEM.l0]
             td = e + 1
         else:
             break
@@ -237,66 +371,31 @@ def _laid(istate, elem):
 
 
 @njit(**JIT)
-def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, istate, fstate,
-                  A, Bc, G, HIST, TE, F, Bm):
+def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, istate, W3v, Bm):
     """Evaluate a_i, b_i, g_i (see the module docstring) at the estimate RN.
 
     CUR holds the current speed at each node (eq. 3.7), evaluated once per step at r^n.
     """
+    A, Bc, G = W3v[W3.a], W3v[W3.b], W3v[W3.g]
+    HIST, TE, F = W3v[W3.hist], W3v[W3.te], W3v[W3.f]
     nn = RN.shape[0]
     ne = nn - 1
     c = 0.5 * h * h
-    c11 = 11.0 * h / 12.0
-    depth = params[PA_DEPTH]
-    zbed = -depth
-    ramp = ramp_factor(t_new, params[PA_RAMP_TIME])
-    vsurf = params[PA_CURRENT_SPEED] * ramp
-    ccos = params[PA_CURRENT_COS]
-    csin = params[PA_CURRENT_SIN]
-    vfric = params[PA_FRICTION_VELOCITY]
-    lam_c = params[PA_LAMBDA_C]
-    planar = params[PA_PLANAR] > 0.5
-    ex = params[PA_PLANE_EX]
-    ey = params[PA_PLANE_EY]
-    anchor_free = params[PA_ANCHOR_FIXED] < 0.5 and istate[nn + ne + IS_ANCHOR_MOVING] == 1
+    zbed = -params[PA.depth]
+    vsurf = params[PA.current_speed] * ramp_factor(t_new, params[PA.ramp_time])
+    planar = params[PA.planar] > 0.5
+    anchor_free = params[PA.anchor_fixed] < 0.5 and istate[nn + ne + IS.anchor_moving] == 1
     inv6h = 1.0 / (6.0 * h)
-
-    for e in range(ne):
-        dx = RN[e + 1, 0] - RN[e, 0]
-        dy = RN[e + 1, 1] - RN[e, 1]
-        dz = RN[e + 1, 2] - RN[e, 2]
-        inv = 1.0 / math.sqrt(dx * dx + dy * dy + dz * dz)
-        TE[e, 0] = dx * inv
-        TE[e, 1] = dy * inv
-        TE[e, 2] = dz * inv
-
+    _element_directions(RN, TE)
     for i in range(nn):
-        prescribed = (i == nn - 1) or (i == 0 and not anchor_free)
-        if prescribed:
-            for k in range(3):
-                A[i, k] = 0.0
-                Bc[i, k] = 0.0
-            if i == nn - 1:
-                for k in range(3):
-                    G[i, k] = pf[k]
-            else:
-                for k in range(3):
-                    G[i, k] = R0[i, k]
+        last = i == nn - 1
+        if last:
+            _prescribed_node(i, pf, A, Bc, G)
             continue
-        # node tangent
-        if i == 0:
-            tx, ty, tz = TE[0, 0], TE[0, 1], TE[0, 2]
-        else:
-            tx = TE[i - 1, 0] + TE[i, 0]
-            ty = TE[i - 1, 1] + TE[i, 1]
-            tz = TE[i - 1, 2] + TE[i, 2]
-            nrm = math.sqrt(tx * tx + ty * ty + tz * tz)
-            if nrm > 1e-12:
-                tx /= nrm
-                ty /= nrm
-                tz /= nrm
-            else:
-                tx, ty, tz = TE[i, 0], TE[i, 1], TE[i, 2]
+        if i == 0 and not anchor_free:
+            _prescribed_node(i, R0[0], A, Bc, G)
+            continue
+        tx, ty, tz = _node_tangent(TE, i)
         # Houbolt velocity (eq. 3.36) at the estimate
         vx = (11.0 * RN[i, 0] - 18.0 * R0[i, 0] + 9.0 * R1[i, 0] - 2.0 * R2[i, 0]) * inv6h
         vy = (11.0 * RN[i, 1] - 18.0 * R0[i, 1] + 9.0 * R1[i, 1] - 2.0 * R2[i, 1]) * inv6h
@@ -304,141 +403,37 @@ def _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, ist
         contact = istate[i] == 1 or i == 0
         if contact:
             vz = 0.0  # on the seabed (eq. 3.13: z-velocity treated as zero)
-        # relative velocity to the current (eq. 3.7-3.8, 3.12)
-        ux, uy, uz = vx, vy, vz
+        # velocity relative to the current (eq. 3.7-3.8, 3.12)
+        ux, uy = vx, vy
         if vsurf != 0.0:
-            sp = CUR[i]
-            ux += sp * ccos
-            uy += sp * csin
-        ut = ux * tx + uy * ty + uz * tz
-        unx = ux - ut * tx
-        uny = uy - ut * ty
-        unz = uz - ut * tz
-        un = math.sqrt(unx * unx + uny * uny + unz * unz)
-        cdn = node[i, NP_CDN] * un
-        cdt = node[i, NP_CDT] * abs(ut)
-        fx = -cdn * unx - cdt * ut * tx
-        fy = -cdn * uny - cdt * ut * ty
-        fz = -cdn * unz - cdt * ut * tz - node[i, NP_WEIGHT]
-        ciso = node[i, NP_CDISO]
-        if ciso != 0.0:
-            um = math.sqrt(ux * ux + uy * uy + uz * uz)
-            fx -= ciso * um * ux
-            fy -= ciso * um * uy
-            fz -= ciso * um * uz
-        mass = node[i, NP_MASS] + node[i, NP_AISO]
+            ux += CUR[i] * params[PA.current_cos]
+            uy += CUR[i] * params[PA.current_sin]
+        fx, fy, fz = _drag(node, i, ux, uy, vz, tx, ty, tz, node[i, NODE.weight])
+        mass = node[i, NODE.mass] + node[i, NODE.aiso]
         kf = 0.0
         if contact:
-            # seabed friction (eq. 3.13) as Coulomb friction: lambda_c times the seabed reaction
-            # (the node's weight where the line lies flat, fading to zero at lift-off),
-            # regularised below vfric, f = -c v_h with c = lambda_c R / max(|v_h|, vfric).
-            # Implicit: with Houbolt's v = 11/(6h) (r^{n+1} - Q), the term moves into the
-            # horizontal mass as k = 11 h c / 12 (docs/mooring.md).
-            fzt = fz
-            if i < nn - 1:
-                fzt += Tt[i] * TE[i, 2]
-            if i > 0:
-                fzt -= Tt[i - 1] * TE[i - 1, 2]
-            vh = math.sqrt(vx * vx + vy * vy)
-            kf = c11 * lam_c * max(-fzt, 0.0) / max(vh, vfric)
+            kf = _seabed_friction(h, params[PA.lambda_c], params[PA.friction_velocity], fz, i,
+                                  nn, Tt, TE, vx, vy)
         if i == 0:
-            # dragging anchor (eq. 3.48): the holding force P_A of eq. 3.49 resists its motion
-            # as Coulomb friction regularised below ANCHOR_SLIP_VELOCITY, and D_A as damping;
-            # both implicit like the line's friction (no stored direction: it follows v)
-            mass += params[PA_ANCHOR_MASS]
-            kappa = math.degrees(math.asin(min(max(TE[0, 2], 0.0), 1.0)))
-            _, laid_w, _ = _laid(istate, elem)
-            pa = (params[PA_ANCHOR_GRIP] * math.exp(-0.05 * kappa)
-                  + params[PA_LAMBDA_C] * laid_w)
-            vh = math.sqrt(vx * vx + vy * vy)
-            kf += c11 * (pa / max(vh, ANCHOR_SLIP_VELOCITY) + params[PA_ANCHOR_DAMPING])
+            mass += params[PA.anchor_mass]
+            kf += _anchor_resistance(h, params, istate, elem, TE, vx, vy)
         F[i, 0] = fx
         F[i, 1] = fy
         F[i, 2] = fz
-        mn = mass + node[i, NP_AN]
-        mt = mass + node[i, NP_AT]
-        last = i == nn - 1
+        mn = mass + node[i, NODE.an]
+        mt = mass + node[i, NODE.at]
         if not contact and not planar:
-            # closed form B v = v/mn + (1/mt - 1/mn) tau (tau . v); the inverse masses of a
-            # free line node are constants of the mesh (the anchor node is always in contact)
-            c1 = c * node[i, NP_INV_MN]
-            c2 = c * node[i, NP_INV_MT] - c1
-            s = c2 * (tx * fx + ty * fy + tz * fz)
-            G[i, 0] = HIST[i, 0] + c1 * fx + s * tx
-            G[i, 1] = HIST[i, 1] + c1 * fy + s * ty
-            G[i, 2] = HIST[i, 2] + c1 * fz + s * tz
-            if last:
-                A[i, 0] = A[i, 1] = A[i, 2] = 0.0
-            else:
-                s = c2 * (tx * TE[i, 0] + ty * TE[i, 1] + tz * TE[i, 2])
-                A[i, 0] = c1 * TE[i, 0] + s * tx
-                A[i, 1] = c1 * TE[i, 1] + s * ty
-                A[i, 2] = c1 * TE[i, 2] + s * tz
-            if i == 0:
-                Bc[i, 0] = Bc[i, 1] = Bc[i, 2] = 0.0
-            else:
-                s = c2 * (tx * TE[i - 1, 0] + ty * TE[i - 1, 1] + tz * TE[i - 1, 2])
-                Bc[i, 0] = c1 * TE[i - 1, 0] + s * tx
-                Bc[i, 1] = c1 * TE[i - 1, 1] + s * ty
-                Bc[i, 2] = c1 * TE[i - 1, 2] + s * tz
+            _free_node(i, last, c, node[i, NODE.inv_mn], node[i, NODE.inv_mt], tx, ty, tz,
+                       fx, fy, fz, TE, HIST, A, Bc, G)
             continue
-        if contact and not planar:
-            # horizontal block S = (mn + k) I + (mt - mn) tau_h tau_h^T, by Sherman-Morrison:
-            # S^-1 v = v/m1 - d tau_h (tau_h . v), m1 = mn + k,
-            # d = (mt - mn) / (m1 (m1 + (mt - mn) |tau_h|^2))
-            m1 = mn + kf
-            dmn = mt - mn
-            dd = dmn / (m1 * (m1 + dmn * (tx * tx + ty * ty)))
-            ic = 1.0 / m1
-            qx = qy = 0.0
-            if kf != 0.0:
-                qx = kf * ((18.0 * R0[i, 0] - 9.0 * R1[i, 0] + 2.0 * R2[i, 0]) / 11.0
-                           - HIST[i, 0])
-                qy = kf * ((18.0 * R0[i, 1] - 9.0 * R1[i, 1] + 2.0 * R2[i, 1]) / 11.0
-                           - HIST[i, 1])
-            vx_ = c * fx + qx
-            vy_ = c * fy + qy
-            s = dd * (tx * vx_ + ty * vy_)
-            G[i, 0] = HIST[i, 0] + ic * vx_ - s * tx
-            G[i, 1] = HIST[i, 1] + ic * vy_ - s * ty
-            G[i, 2] = zbed
-            if last:
-                A[i, 0] = A[i, 1] = A[i, 2] = 0.0
-            else:
-                s = dd * (tx * TE[i, 0] + ty * TE[i, 1])
-                A[i, 0] = c * (ic * TE[i, 0] - s * tx)
-                A[i, 1] = c * (ic * TE[i, 1] - s * ty)
-                A[i, 2] = 0.0
-            if i == 0:
-                Bc[i, 0] = Bc[i, 1] = Bc[i, 2] = 0.0
-            else:
-                s = dd * (tx * TE[i - 1, 0] + ty * TE[i - 1, 1])
-                Bc[i, 0] = c * (ic * TE[i - 1, 0] - s * tx)
-                Bc[i, 1] = c * (ic * TE[i - 1, 1] - s * ty)
-                Bc[i, 2] = 0.0
+        qx, qy = _friction_history(kf, R0, R1, R2, HIST, i)
+        if not planar:
+            _seabed_node(i, last, c, mn, mt, kf, tx, ty, fx, fy, qx, qy, zbed, TE, HIST, A, Bc,
+                         G)
             continue
-        mode = (1 if contact else 0) + (2 if planar else 0)
-        _inv_mass(mn, mt, tx, ty, tz, mode, ex, ey, kf, Bm)
-        # implicit friction: g = hist + k B (Q - hist) + (h^2/2) B f, Q = (18 r^n - 9 r^{n-1}
-        # + 2 r^{n-2}) / 11 (zero when not on the seabed)
-        qx = qy = 0.0
-        if kf != 0.0:
-            qx = kf * ((18.0 * R0[i, 0] - 9.0 * R1[i, 0] + 2.0 * R2[i, 0]) / 11.0 - HIST[i, 0])
-            qy = kf * ((18.0 * R0[i, 1] - 9.0 * R1[i, 1] + 2.0 * R2[i, 1]) / 11.0 - HIST[i, 1])
-        for k in range(3):
-            bf = Bm[k, 0] * (c * fx + qx) + Bm[k, 1] * (c * fy + qy) + Bm[k, 2] * c * fz
-            G[i, k] = HIST[i, k] + bf
-            if not last:
-                A[i, k] = c * (Bm[k, 0] * TE[i, 0] + Bm[k, 1] * TE[i, 1] + Bm[k, 2] * TE[i, 2])
-            else:
-                A[i, k] = 0.0
-            if i > 0:
-                Bc[i, k] = c * (Bm[k, 0] * TE[i - 1, 0] + Bm[k, 1] * TE[i - 1, 1]
-                                + Bm[k, 2] * TE[i - 1, 2])
-            else:
-                Bc[i, k] = 0.0
-        if contact:
-            G[i, 2] = zbed
+        _inv_mass(mn, mt, tx, ty, tz, contact, params[PA.plane_ex], params[PA.plane_ey], kf,
+                  Bm)
+        _planar_node(i, last, c, Bm, fx, fy, fz, qx, qy, contact, zbed, TE, HIST, A, Bc, G)
 
 
 @njit(**JIT)
@@ -453,7 +448,7 @@ def _positions(A, Bc, G, T, P):
 
 
 @njit(**JIT)
-def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1, D):
+def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1v, D):
     """Newton iteration on the tensions with frozen coefficients (eq. 3.39-3.41).
 
     Each pass computes the positions and the constraint residuals; only when another iteration
@@ -461,9 +456,9 @@ def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1, D):
     Thomas algorithm. Returns (iterations, final relative residual, worst element).
     """
     ne = elem.shape[0]
-    rhs = W1[W1_RHS]
-    cp = W1[W1_CP]
-    dp = W1[W1_DP]
+    rhs = W1v[W1.rhs]
+    cp = W1v[W1.cp]
+    dp = W1v[W1.dp]
     it = 0
     while True:
         _positions(A, Bc, G, T, P)
@@ -472,7 +467,7 @@ def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1, D):
         for e in range(ne):
             if slack[e] == 1:
                 rhs[e] = -T[e]
-                r = abs(T[e]) / elem[e, EP_EA]
+                r = abs(T[e]) / elem[e, ELEM.ea]
             else:
                 dx = P[e + 1, 0] - P[e, 0]
                 dy = P[e + 1, 1] - P[e, 1]
@@ -480,8 +475,8 @@ def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1, D):
                 D[e, 0] = dx
                 D[e, 1] = dy
                 D[e, 2] = dz
-                l0 = elem[e, EP_L0]
-                stretch = 1.0 + T[e] / elem[e, EP_EA]
+                l0 = elem[e, ELEM.l0]
+                stretch = 1.0 + T[e] / elem[e, ELEM.ea]
                 psi = dx * dx + dy * dy + dz * dz - l0 * l0 * stretch * stretch
                 rhs[e] = -psi
                 r = abs(psi) / (2.0 * l0 * l0)
@@ -502,8 +497,8 @@ def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1, D):
                 dx = D[e, 0]
                 dy = D[e, 1]
                 dz = D[e, 2]
-                l0 = elem[e, EP_L0]
-                ea = elem[e, EP_EA]
+                l0 = elem[e, ELEM.l0]
+                ea = elem[e, ELEM.ea]
                 lo = 2.0 * (dx * Bc[e, 0] + dy * Bc[e, 1] + dz * Bc[e, 2]) if e > 0 else 0.0
                 di = (-2.0 * (dx * (Bc[e + 1, 0] + A[e, 0]) + dy * (Bc[e + 1, 1] + A[e, 1])
                               + dz * (Bc[e + 1, 2] + A[e, 2]))
@@ -523,37 +518,19 @@ def _newton(A, Bc, G, T, P, elem, slack, tol, max_iter, W1, D):
         it += 1
 
 
-@njit(**JIT)
-def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, fstate, W3, W1, Bm):
-    """Solve one internal step; on success the new positions are in W3[W3_P], tensions in T.
-
-    Returns (status, Newton iterations, residual, worst element).
-    """
+@njit(**INLINE)
+def _predict(t_new, pf, X, T, params, istate, W3v, W1v):
+    """The step's first estimate: the quadratic extrapolation 3 r^n - 3 r^{n-1} + r^{n-2}
+    (contact nodes on the seabed, the fairlead at its input), the last step's tensions; the
+    Houbolt history 5/2 r^n - 2 r^{n-1} + 1/2 r^{n-2}; the current speed at each node at r^n
+    (eq. 3.7)."""
     R0 = X[0]
     R1 = X[1]
     R2 = X[2]
+    HIST = W3v[W3.hist]
+    RN = W3v[W3.rn]
     nn = R0.shape[0]
-    ne = nn - 1
-    HIST = W3[W3_HIST]
-    A = W3[W3_A]
-    Bc = W3[W3_B]
-    G = W3[W3_G]
-    P = W3[W3_P]
-    TE = W3[W3_TE]
-    RN = W3[W3_RN]
-    F = W3[W3_F]
-    Tt = W1[W1_T]
-    CUR = W1[W1_CUR]
-    slack = istate[nn:nn + ne]
-    zbed = -params[PA_DEPTH]
-    tol = params[PA_TOL]
-    pos_tol = params[PA_POS_TOL]
-    max_iter = int(params[PA_MAX_ITER])
-    allow_comp = params[PA_ALLOW_COMPRESSION] > 0.5
-    total_it = 0
-    res = 0.0
-    worst = 0
-    # first estimate: quadratic extrapolation of the positions, the last step's tensions
+    zbed = -params[PA.depth]
     for i in range(nn):
         for k in range(3):
             HIST[i, k] = 2.5 * R0[i, k] - 2.0 * R1[i, k] + 0.5 * R2[i, k]
@@ -562,23 +539,74 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, fstate, W3, W1, 
             RN[i, 2] = zbed
     for k in range(3):
         RN[nn - 1, k] = pf[k]
-    for e in range(ne):
+    Tt = W1v[W1.t]
+    for e in range(nn - 1):
         Tt[e] = T[e]
-    vsurf = params[PA_CURRENT_SPEED] * ramp_factor(t_new, params[PA_RAMP_TIME])
+    vsurf = params[PA.current_speed] * ramp_factor(t_new, params[PA.ramp_time])
     if vsurf != 0.0:
+        CUR = W1v[W1.cur]
         for i in range(nn):
-            CUR[i] = power_law_speed(R0[i, 2], params[PA_DEPTH], vsurf)
-    for _redo in range(int(params[PA_MAX_REDO]) + 1):
+            CUR[i] = power_law_speed(R0[i, 2], params[PA.depth], vsurf)
+
+
+@njit(**INLINE)
+def _active_set_changes(P, RN, Tt, params, istate):
+    """After a converged solve: nodes that landed (their estimate goes onto the seabed) and
+    elements that went slack. Returns True when the step must be solved again."""
+    nn = P.shape[0]
+    ne = nn - 1
+    slack = istate[nn:nn + ne]
+    zbed = -params[PA.depth]
+    changed = False
+    for i in range(1, nn - 1):
+        if istate[i] == 0 and P[i, 2] < zbed - CONTACT_EPS:
+            # lands: from now on only its horizontal motion is free; its history is left
+            # as it is (snapping it to the seabed would jolt the stiff elements)
+            istate[i] = 1
+            RN[i, 2] = zbed
+            changed = True
+    if params[PA.allow_compression] < 0.5:
+        for e in range(ne):
+            if slack[e] == 0 and Tt[e] < 0.0:
+                slack[e] = 1
+                laid = (e == 0 or istate[e] == 1) and istate[e + 1] == 1
+                if not laid:
+                    Tt[e] = 0.0
+                    changed = True
+                # an element lying on the seabed goes slack from the next step, without a
+                # re-solve: its one-step compression is held by the seabed friction, and
+                # laid chain pushed along the seabed would otherwise flip slack/taut and
+                # re-solve at most steps (docs/mooring.md, "Slack elements")
+    return changed
+
+
+@njit(**JIT)
+def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, W3v, W1v, Bm):
+    """Solve one internal step; on success the new positions are in W3v[W3.p], tensions in T.
+
+    Returns (status, Newton iterations, residual, worst element).
+    """
+    nn = X.shape[1]
+    P = W3v[W3.p]
+    RN = W3v[W3.rn]
+    Tt = W1v[W1.t]
+    slack = istate[nn:nn + nn - 1]
+    tol = params[PA.tol]
+    max_iter = int(params[PA.max_iter])
+    total_it = 0
+    res = 0.0
+    worst = 0
+    _predict(t_new, pf, X, T, params, istate, W3v, W1v)
+    for _redo in range(int(params[PA.max_redo]) + 1):
         # a re-solve after an active-set change starts from the last iterate (RN = P, the
         # tensions of the last pass, slack ones zero): it is close, Newton needs few passes
         n_eval = 0
         while True:
-            _coefficients(h, t_new, pf, R0, R1, R2, RN, Tt, CUR, node, elem, params, istate,
-                          fstate,
-                          A, Bc, G, HIST, TE, F, Bm)
+            _coefficients(h, t_new, pf, X[0], X[1], X[2], RN, Tt, W1v[W1.cur], node, elem,
+                          params, istate, W3v, Bm)
             n_eval += 1
-            it, res, worst = _newton(A, Bc, G, Tt, P, elem, slack, tol, max_iter - total_it,
-                                     W1, W3[W3_D])
+            it, res, worst = _newton(W3v[W3.a], W3v[W3.b], W3v[W3.g], Tt, P, elem, slack, tol,
+                                     max_iter - total_it, W1v, W3v[W3.d])
             total_it += it
             if res != res:
                 return STATUS_NOT_FINITE, total_it, res, worst
@@ -591,48 +619,27 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, fstate, W3, W1, 
                     if d > dmax:
                         dmax = d
                     RN[i, k] = P[i, k]
-            if dmax < pos_tol:
+            if dmax < params[PA.pos_tol]:
                 break
             if n_eval >= max_iter:
                 return STATUS_NO_CONVERGENCE, total_it, dmax, worst
-        # active-set changes that require solving this step again
-        changed = False
-        for i in range(1, nn - 1):
-            if istate[i] == 0 and P[i, 2] < zbed - CONTACT_EPS:
-                # lands: from now on only its horizontal motion is free; its history is left
-                # as it is (snapping it to the seabed would jolt the stiff elements)
-                istate[i] = 1
-                RN[i, 2] = zbed
-                changed = True
-        if not allow_comp:
-            for e in range(ne):
-                if slack[e] == 0 and Tt[e] < 0.0:
-                    slack[e] = 1
-                    laid = (e == 0 or istate[e] == 1) and istate[e + 1] == 1
-                    if not laid:
-                        Tt[e] = 0.0
-                        changed = True
-                    # an element lying on the seabed goes slack from the next step, without a
-                    # re-solve: its one-step compression is held by the seabed friction, and
-                    # laid chain pushed along the seabed would otherwise flip slack/taut and
-                    # re-solve at most steps (docs/mooring.md, "Slack elements")
-        if not changed:
-            for e in range(ne):
+        if not _active_set_changes(P, RN, Tt, params, istate):
+            for e in range(nn - 1):
                 T[e] = max(Tt[e], 0.0) if slack[e] == 1 else Tt[e]
             return STATUS_OK, total_it, res, worst
     return STATUS_NO_CONVERGENCE, total_it, res, worst
 
 
 @njit(**JIT)
-def _update_active_sets(P, T, node, elem, params, istate, fstate, W3):
+def _update_active_sets(P, T, elem, params, istate, W3v):
     """After an accepted step: lift-off, slack -> taut, anchor break-out.
 
     Returns (holding force P_A of eq. 3.49, horizontal pull on the anchor).
     """
     nn = P.shape[0]
     ne = nn - 1
-    F = W3[W3_F]
-    TE = W3[W3_TE]
+    F = W3v[W3.f]
+    TE = W3v[W3.te]
     # lift-off when the net vertical force on a contact node points up (the seabed would pull)
     for i in range(1, nn - 1):
         if istate[i] == 1:
@@ -644,7 +651,7 @@ def _update_active_sets(P, T, node, elem, params, istate, fstate, W3):
             dx = P[e + 1, 0] - P[e, 0]
             dy = P[e + 1, 1] - P[e, 1]
             dz = P[e + 1, 2] - P[e, 2]
-            if dx * dx + dy * dy + dz * dz > elem[e, EP_L0] ** 2:
+            if dx * dx + dy * dy + dz * dz > elem[e, ELEM.l0] ** 2:
                 istate[nn + e] = 0
     dx = P[1, 0] - P[0, 0]
     dy = P[1, 1] - P[0, 1]
@@ -653,42 +660,71 @@ def _update_active_sets(P, T, node, elem, params, istate, fstate, W3):
     px = T[0] * dx / length
     py = T[0] * dy / length
     pull = math.sqrt(px * px + py * py)
-    kappa = math.degrees(math.asin(min(max(dz / length, 0.0), 1.0)))
-    _, laid_w, _ = _laid(istate, elem)
-    holding = (params[PA_ANCHOR_GRIP] * math.exp(-0.05 * kappa)
-               + params[PA_LAMBDA_C] * laid_w)
-    if (params[PA_ANCHOR_FIXED] < 0.5 and istate[nn + ne + IS_ANCHOR_MOVING] == 0
+    holding = _holding_force(params, istate, elem, dz / length)
+    if (params[PA.anchor_fixed] < 0.5 and istate[nn + ne + IS.anchor_moving] == 0
             and pull > holding):
-        istate[nn + ne + IS_ANCHOR_MOVING] = 1
+        istate[nn + ne + IS.anchor_moving] = 1
     return holding, pull
 
 
-@njit(**JIT)
-def advance(nsub, h, pos, vel, X, T, node, elem, params, istate, fstate, W3, W1, Bm, pf, out):
-    """Advance the line by ``nsub`` internal steps of length h.
-
-    The fairlead follows pos + vel * (tau - t) (first-order hold, DESIGN.md). State X has
-    shape (3, n, 3): positions at the last three time levels (newest first). Returns a status
-    code; on failure the state is that of the last accepted internal step.
-    """
-    nn = X.shape[1]
-    ne = nn - 1
-    P = W3[W3_P]
-    max_it = 0
-    t0 = fstate[FS_TIME]
-    zbed = -params[PA_DEPTH]
+@njit(**INLINE)
+def _fairlead_input_ok(pos, vel, tau_end, X, params):
+    """The fairlead path pos + vel tau over [0, tau_end]: finite, above the seabed and within
+    ``max_reach`` of the anchor at both ends."""
     for k in range(3):
         if not (math.isfinite(pos[k]) and math.isfinite(vel[k])):
-            istate[nn + ne + IS_STATUS] = STATUS_BAD_INPUT
-            return STATUS_BAD_INPUT
-    reach = params[PA_MAX_REACH]
-    for tau in (0.0, nsub * h):
+            return False
+    zbed = -params[PA.depth]
+    reach = params[PA.max_reach]
+    for tau in (0.0, tau_end):
         dx = pos[0] + vel[0] * tau - X[0, 0, 0]
         dy = pos[1] + vel[1] * tau - X[0, 0, 1]
         z = pos[2] + vel[2] * tau
         if z <= zbed or dx * dx + dy * dy + (z - zbed) ** 2 > reach * reach:
-            istate[nn + ne + IS_STATUS] = STATUS_BAD_INPUT
-            return STATUS_BAD_INPUT
+            return False
+    return True
+
+
+@njit(**INLINE)
+def _accept(X, P, h, istate, holding, pull):
+    """Accept the step: the time levels move back by one and P becomes r^{n+1}. A dragging
+    anchor that has slowed below ANCHOR_SLIP_VELOCITY (second-order backward difference of
+    the three levels) while the pull no longer breaks it out holds again, at rest."""
+    nn = X.shape[1]
+    moving = nn + nn - 1 + IS.anchor_moving
+    for i in range(nn):
+        for k in range(3):
+            X[2, i, k] = X[1, i, k]
+            X[1, i, k] = X[0, i, k]
+            X[0, i, k] = P[i, k]
+    if istate[moving] == 1 and pull <= holding:
+        vx = (3.0 * X[0, 0, 0] - 4.0 * X[1, 0, 0] + X[2, 0, 0]) / (2.0 * h)
+        vy = (3.0 * X[0, 0, 1] - 4.0 * X[1, 0, 1] + X[2, 0, 1]) / (2.0 * h)
+        if vx * vx + vy * vy < ANCHOR_SLIP_VELOCITY ** 2:
+            istate[moving] = 0
+            for k in range(3):
+                X[1, 0, k] = X[0, 0, k]
+                X[2, 0, k] = X[0, 0, k]
+
+
+@njit(**JIT)
+def advance(nsub, h, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1v, Bm, pf,
+            out):
+    """Advance the line by ``nsub`` internal steps of length h.
+
+    The fairlead follows pos + vel * (tau - t) (first-order hold, docs/mooring.md "Coupling
+    to the fairlead"). State X has shape (3, n, 3): positions at the last three time levels (newest
+    first). Returns a status code; on failure the state is that of the last accepted
+    internal step.
+    """
+    nn = X.shape[1]
+    extra = nn + nn - 1  # offset of the IS fields in istate
+    P = W3v[W3.p]
+    max_it = 0
+    t0 = fstate[FS.time]
+    if not _fairlead_input_ok(pos, vel, nsub * h, X, params):
+        istate[extra + IS.status] = STATUS_BAD_INPUT
+        return STATUS_BAD_INPUT
     holding = 0.0
     pull = 0.0
     for s in range(nsub):
@@ -696,41 +732,27 @@ def advance(nsub, h, pos, vel, X, T, node, elem, params, istate, fstate, W3, W1,
         for k in range(3):
             pf[k] = pos[k] + vel[k] * tau
         status, it, res, worst = _solve_step(h, t0 + tau, pf, X, T, node, elem, params,
-                                             istate, fstate, W3, W1, Bm)
+                                             istate, W3v, W1v, Bm)
         if it > max_it:
             max_it = it
-        fstate[FS_RESIDUAL] = res
+        fstate[FS.residual] = res
         if status != STATUS_OK:
-            istate[nn + ne + IS_STATUS] = status
-            istate[nn + ne + IS_FAIL_ELEMENT] = worst
-            istate[nn + ne + IS_LAST_ITER] = it
-            out[OUT_RESIDUAL] = res
-            fstate[FS_TIME] = t0 + s * h
+            istate[extra + IS.status] = status
+            istate[extra + IS.fail_element] = worst
+            istate[extra + IS.last_iter] = it
+            out[OUT.residual] = res
+            fstate[FS.time] = t0 + s * h
             return status
-        holding, pull = _update_active_sets(P, T, node, elem, params, istate, fstate, W3)
-        for i in range(nn):
-            for k in range(3):
-                X[2, i, k] = X[1, i, k]
-                X[1, i, k] = X[0, i, k]
-                X[0, i, k] = P[i, k]
-        if istate[nn + ne + IS_ANCHOR_MOVING] == 1 and pull <= holding:
-            # second-order backward difference of the three stored levels
-            vx = (3.0 * X[0, 0, 0] - 4.0 * X[1, 0, 0] + X[2, 0, 0]) / (2.0 * h)
-            vy = (3.0 * X[0, 0, 1] - 4.0 * X[1, 0, 1] + X[2, 0, 1]) / (2.0 * h)
-            if vx * vx + vy * vy < ANCHOR_SLIP_VELOCITY ** 2:
-                # slow, and the pull no longer breaks it out: it holds again (at rest)
-                istate[nn + ne + IS_ANCHOR_MOVING] = 0
-                for k in range(3):
-                    X[1, 0, k] = X[0, 0, k]
-                    X[2, 0, k] = X[0, 0, k]
-    fstate[FS_TIME] = t0 + nsub * h
-    istate[nn + ne + IS_STATUS] = STATUS_OK
-    istate[nn + ne + IS_LAST_ITER] = max_it
+        holding, pull = _update_active_sets(P, T, elem, params, istate, W3v)
+        _accept(X, P, h, istate, holding, pull)
+    fstate[FS.time] = t0 + nsub * h
+    istate[extra + IS.status] = STATUS_OK
+    istate[extra + IS.last_iter] = max_it
     outputs(vel, X, T, node, elem, params, istate, fstate, out)
-    out[OUT_ITERATIONS] = max_it
-    out[OUT_RESIDUAL] = fstate[FS_RESIDUAL]
-    out[OUT_HOLDING] = holding
-    out[OUT_ANCHOR_PULL] = pull
+    out[OUT.iterations] = max_it
+    out[OUT.residual] = fstate[FS.residual]
+    out[OUT.holding_force] = holding
+    out[OUT.anchor_pull] = pull
     return STATUS_OK
 
 
@@ -751,36 +773,30 @@ def outputs(vf, X, T, node, elem, params, istate, fstate, out):
     inv = 1.0 / math.sqrt(dx * dx + dy * dy + dz * dz)
     tx, ty, tz = dx * inv, dy * inv, dz * inv
     Tn = T[ne - 1]
-    fx = Tn * tx
-    fy = Tn * ty
-    fz = Tn * tz - node[nn - 1, NP_WEIGHT]
-    sp = power_law_speed(R[nn - 1, 2], params[PA_DEPTH], params[PA_CURRENT_SPEED]
-                         * ramp_factor(fstate[FS_TIME], params[PA_RAMP_TIME]))
-    ux = vf[0] + sp * params[PA_CURRENT_COS]
-    uy = vf[1] + sp * params[PA_CURRENT_SIN]
-    uz = vf[2]
-    ut = ux * tx + uy * ty + uz * tz
-    unx = ux - ut * tx
-    uny = uy - ut * ty
-    unz = uz - ut * tz
-    un = math.sqrt(unx * unx + uny * uny + unz * unz)
-    cdn = node[nn - 1, NP_CDN] * un
-    cdt = node[nn - 1, NP_CDT] * abs(ut)
-    fx -= cdn * unx + cdt * ut * tx
-    fy -= cdn * uny + cdt * ut * ty
-    fz -= cdn * unz + cdt * ut * tz
-    if params[PA_PLANAR] > 0.5:
-        fh = fx * params[PA_PLANE_EX] + fy * params[PA_PLANE_EY]
-        fx = fh * params[PA_PLANE_EX]
-        fy = fh * params[PA_PLANE_EY]
-    out[OUT_FX] = fx
-    out[OUT_FY] = fy
-    out[OUT_FZ] = fz
-    out[OUT_T_FAIRLEAD] = math.sqrt(fx * fx + fy * fy + fz * fz)
-    out[OUT_T_ANCHOR] = T[0]
-    out[OUT_ANCHOR_X] = R[0, 0]
-    out[OUT_ANCHOR_Y] = R[0, 1]
+    sp = power_law_speed(R[nn - 1, 2], params[PA.depth], params[PA.current_speed]
+                         * ramp_factor(fstate[FS.time], params[PA.ramp_time]))
+    ux = vf[0] + sp * params[PA.current_cos]
+    uy = vf[1] + sp * params[PA.current_sin]
+    drag_x, drag_y, drag_z = _drag(node, nn - 1, ux, uy, vf[2], tx, ty, tz, 0.0)
+    fx = Tn * tx + drag_x
+    fy = Tn * ty + drag_y
+    fz = Tn * tz - node[nn - 1, NODE.weight] + drag_z
+    if params[PA.planar] > 0.5:
+        fh = fx * params[PA.plane_ex] + fy * params[PA.plane_ey]
+        fx = fh * params[PA.plane_ex]
+        fy = fh * params[PA.plane_ey]
+    out[OUT.Fx] = fx
+    out[OUT.Fy] = fy
+    out[OUT.Fz] = fz
+    out[OUT.tension_fairlead] = math.sqrt(fx * fx + fy * fy + fz * fz)
+    out[OUT.tension_anchor] = T[0]
+    out[OUT.anchor_pos_x] = R[0, 0]
+    out[OUT.anchor_pos_y] = R[0, 1]
     laid, _, td = _laid(istate, elem)
-    out[OUT_LAID_LENGTH] = laid
-    out[OUT_TOUCHDOWN_X] = R[td, 0]
-    out[OUT_TOUCHDOWN_Y] = R[td, 1]
+    out[OUT.laid_length] = laid
+    out[OUT.touchdown_x] = R[td, 0]
+    out[OUT.touchdown_y] = R[td, 1]
+    out[OUT.anchor_moving] = float(istate[nn + ne + IS.anchor_moving])
+
+
+guard_cache(globals())  # layouts and inlined functions come from other files (moorcosim.jit)

@@ -1,7 +1,8 @@
 """``MooringLine``: one line, from its definition to static equilibrium and time stepping.
 
-Frames: earth frame, z up, 0 at the still-water level, seabed at z = -depth (DESIGN.md). The
-thesis's line frame (origin at the anchor, eq. 3.4) is used only inside the statics.
+Frames: earth frame, z up, 0 at the still-water level, seabed at z = -depth
+(docs/conventions.md). The thesis's line frame (origin at the anchor, eq. 3.4) is used only
+inside the statics. The line's variables are declared in ``interface.toml``.
 """
 
 from __future__ import annotations
@@ -13,18 +14,21 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ConvergenceError, InputError
+from ..interface import NamedView
 from ..shipped import shipped_file
 from . import kernels as K
 from .catenary import (
-    CatenaryError,
     CatenaryLine,
     CatenarySolution,
+    SlackLineError,
     solve_catenary,
     solve_for_pretension,
 )
+from .interface import OUT
+from .kernels import FS, IS, PA, W1, W3
 from .linefile import LineDefinition
 from .lumped_statics import LumpedStatics, anchor_distance_for_pretension, solve_lumped_statics
-from .mesh import LineMesh, anchor_weight_in_water, build_mesh
+from .mesh import ELEM, LineMesh, anchor_weight_in_water, build_mesh
 
 MAX_REDO = 8  # re-solves of one step after contact/slack changes
 
@@ -36,13 +40,18 @@ def default_line_path(package_dir: Path | None = None) -> str:
 
 @dataclass(frozen=True)
 class LineState:
-    """Everything that evolves in time (for get/set FMU state and roll-back)."""
+    """Everything that evolves in time (copies): what ``get_state`` returns and
+    ``set_state`` restores (FMU state, roll-back)."""
 
     X: np.ndarray
     T: np.ndarray
     istate: np.ndarray
     fstate: np.ndarray
     out: np.ndarray
+
+    @property
+    def time(self) -> float:
+        return float(self.fstate[FS.time])
 
 
 def place_anchor(line: LineDefinition) -> tuple[LineDefinition, CatenarySolution]:
@@ -56,6 +65,62 @@ def place_anchor(line: LineDefinition) -> tuple[LineDefinition, CatenarySolution
         return line.with_anchor(fx + sol.X * math.cos(b), fy + sol.X * math.sin(b)), sol
     X = math.hypot(fx - line.anchor.x, fy - line.anchor.y)
     return line, solve_catenary(cl, X, Z)
+
+
+@dataclass(frozen=True)
+class InitialStatics:
+    """The line at rest: its definition with the anchor placed, the catenary, the mesh and
+    the lumped-mass statics; ``placement`` says how the anchor was placed ("given",
+    "catenary" or "lumped")."""
+
+    definition: LineDefinition
+    catenary: CatenarySolution
+    mesh: LineMesh
+    statics: LumpedStatics
+    placement: str
+
+
+def initial_statics(line: LineDefinition) -> InitialStatics:
+    """Place the anchor (``[pretension]``: by the catenary) and solve the lumped statics.
+
+    When the catenary's anchor distance leaves the discretised line slack (its touchdown bend
+    is sharper than an element), the anchor is placed for the same pretension with the
+    lumped-mass model instead (docs/mooring.md, 4.2).
+    """
+    pretension = line.pretension
+    definition, catenary = place_anchor(line)
+    mesh = build_mesh(definition)
+    fairlead = np.array(definition.fairlead, dtype=float)
+    anchor = np.array([definition.anchor.x, definition.anchor.y, -definition.depth])
+    try:
+        statics = solve_lumped_statics(mesh, anchor, fairlead, H_guess=catenary.H)
+        return InitialStatics(definition, catenary, mesh, statics,
+                              "catenary" if pretension is not None else "given")
+    except SlackLineError:
+        if pretension is None:
+            raise
+    Z = fairlead[2] + definition.depth
+    X = anchor_distance_for_pretension(mesh, pretension.horizontal, Z)
+    b = math.radians(pretension.bearing_deg)
+    definition = definition.with_anchor(fairlead[0] + X * math.cos(b),
+                                        fairlead[1] + X * math.sin(b))
+    anchor = np.array([definition.anchor.x, definition.anchor.y, -definition.depth])
+    catenary = solve_catenary(CatenaryLine.from_definition(definition), X, Z)
+    statics = solve_lumped_statics(mesh, anchor, fairlead, H_guess=pretension.horizontal)
+    return InitialStatics(definition, catenary, mesh, statics, "lumped")
+
+
+def _check_options(**options: float) -> None:
+    """The keyword arguments of ``MooringLine``: finite, and within their ranges."""
+    allowed = {"dt_internal": (lambda v: v > 0.0, "must be > 0"),
+               "current_speed": (lambda v: v >= 0.0, "must be >= 0"),
+               "ramp_time": (lambda v: v >= 0.0, "must be >= 0")}
+    for key, value in options.items():
+        if not math.isfinite(value):
+            raise InputError(key, value, "must be finite")
+        check = allowed.get(key)
+        if check is not None and not check[0](value):
+            raise InputError(key, value, check[1])
 
 
 def _vec3(value, buffer: np.ndarray) -> np.ndarray:
@@ -84,83 +149,27 @@ class MooringLine:
     def __init__(self, line: LineDefinition, *, dt_internal: float = 0.01,
                  current_speed: float = 0.0, current_dir: float = 0.0, ramp_time: float = 0.0,
                  planar: bool = False, start_time: float = 0.0) -> None:
-        for key, value, ok, allowed in (
-            ("dt_internal", dt_internal, dt_internal > 0.0, "must be > 0"),
-            ("current_speed", current_speed, current_speed >= 0.0, "must be >= 0"),
-            ("current_dir", current_dir, True, ""),
-            ("ramp_time", ramp_time, ramp_time >= 0.0, "must be >= 0"),
-            ("start_time", start_time, True, ""),
-        ):
-            if not math.isfinite(value):
-                raise InputError(key, value, "must be finite")
-            if not ok:
-                raise InputError(key, value, allowed)
-        pretension = line.pretension
-        self.definition, self.catenary = place_anchor(line)
-        line = self.definition
+        _check_options(dt_internal=dt_internal, current_speed=current_speed,
+                       current_dir=current_dir, ramp_time=ramp_time, start_time=start_time)
+        rest = initial_statics(line)
+        self.definition = rest.definition
+        self.catenary = rest.catenary
+        self.mesh: LineMesh = rest.mesh
+        self.statics: LumpedStatics = rest.statics
+        self.placement = rest.placement
         self.dt_internal = float(dt_internal)
         self.planar = bool(planar)
-        self.mesh: LineMesh = build_mesh(line)
-        anchor = np.array([line.anchor.x, line.anchor.y, -line.depth])
-        fairlead = np.array(line.fairlead, dtype=float)
-        self.placement = "catenary" if pretension is not None else "given"
-        try:
-            self.statics: LumpedStatics = solve_lumped_statics(self.mesh, anchor, fairlead,
-                                                               H_guess=self.catenary.H)
-        except CatenaryError as exc:
-            if pretension is None or "slack" not in str(exc):
-                raise
-            # The catenary's anchor distance leaves the discretised line slack (its touchdown
-            # bend is sharper than an element): place the anchor for the same pretension with
-            # the lumped-mass model instead (docs/mooring.md, 4.2).
-            X = anchor_distance_for_pretension(self.mesh, pretension.horizontal,
-                                               fairlead[2] + line.depth)
-            b = math.radians(pretension.bearing_deg)
-            self.definition = line = line.with_anchor(fairlead[0] + X * math.cos(b),
-                                                      fairlead[1] + X * math.sin(b))
-            anchor = np.array([line.anchor.x, line.anchor.y, -line.depth])
-            self.catenary = solve_catenary(CatenaryLine.from_definition(line),
-                                           X, fairlead[2] + line.depth)
-            self.statics = solve_lumped_statics(self.mesh, anchor, fairlead,
-                                                H_guess=pretension.horizontal)
-            self.placement = "lumped"
-        nn, ne = self.mesh.n_nodes, self.mesh.n_elements
-        self._nn, self._ne = nn, ne
-
-        eh = fairlead[:2] - anchor[:2]
-        eh /= np.hypot(*eh)
-        p = np.zeros(K.N_PARAMS)
-        p[K.PA_DEPTH] = line.depth
-        p[K.PA_CURRENT_SPEED] = current_speed
-        p[K.PA_CURRENT_COS] = math.cos(current_dir)
-        p[K.PA_CURRENT_SIN] = math.sin(current_dir)
-        p[K.PA_RAMP_TIME] = ramp_time
-        p[K.PA_TOL] = line.solver.tolerance
-        p[K.PA_POS_TOL] = line.solver.position_tolerance
-        p[K.PA_MAX_ITER] = line.solver.max_iterations
-        p[K.PA_FRICTION_VELOCITY] = line.soil.friction_velocity
-        p[K.PA_PLANAR] = 1.0 if planar else 0.0
-        p[K.PA_PLANE_EX], p[K.PA_PLANE_EY] = eh
-        p[K.PA_ANCHOR_FIXED] = 1.0 if line.anchor.fixed else 0.0
-        p[K.PA_ANCHOR_MASS] = line.anchor.mass + line.anchor.effective_added_mass(
-            line.water_density)
-        p[K.PA_ANCHOR_DAMPING] = line.anchor.damping
-        p[K.PA_ANCHOR_GRIP] = anchor_weight_in_water(line) * line.soil.lambda_a
-        p[K.PA_LAMBDA_C] = line.soil.lambda_c
-        p[K.PA_ALLOW_COMPRESSION] = 1.0 if line.solver.allow_compression else 0.0
-        p[K.PA_MAX_REDO] = MAX_REDO
-        p[K.PA_MAX_REACH] = 1.5 * line.total_length
-        self._params = p
-
+        self._nn, self._ne = nn, ne = self.mesh.n_nodes, self.mesh.n_elements
+        self._params = self._pack(current_speed, current_dir, ramp_time)
         self._X = np.empty((3, nn, 3))
         self._X[:] = self.statics.positions
         self._T = self.statics.tensions.copy()
-        self._istate = np.zeros(nn + ne + K.N_ISTATE_EXTRA, dtype=np.int64)
+        self._istate = np.zeros(nn + ne + IS.size, dtype=np.int64)
         self._istate[:nn] = self.statics.on_seabed
-        self._fstate = np.zeros(K.N_FSTATE)
-        self._fstate[K.FS_TIME] = start_time
-        self._W3 = np.zeros((K.N_W3, nn, 3))
-        self._W1 = np.zeros((K.N_W1, nn))
+        self._fstate = np.zeros(FS.size)
+        self._fstate[FS.time] = start_time
+        self._W3 = np.zeros((W3.size, nn, 3))
+        self._W1 = np.zeros((W1.size, nn))
         self._Bm = np.zeros((3, 3))
         self._pf = np.zeros(3)
         self._pos = np.zeros(3)
@@ -169,12 +178,40 @@ class MooringLine:
         self._last_dt = -1.0
         self._last_n = 0
         self._node, self._elem = self.mesh.node, self.mesh.elem
-        self._out = np.zeros(K.N_OUT)
-        K.outputs(self._vel, self._X, self._T, self.mesh.node, self.mesh.elem, self._params,
+        self._out = np.zeros(OUT.size)
+        K.outputs(self._vel, self._X, self._T, self._node, self._elem, self._params,
                   self._istate, self._fstate, self._out)
-        self._force = self._out[K.OUT_FX:K.OUT_FZ + 1]
-        self._force_view = self._force.view()
-        self._force_view.flags.writeable = False
+        self._outputs = NamedView(self._out, OUT)
+        self._force_view = self._outputs.array[OUT.Fx:OUT.Fz + 1]
+
+    def _pack(self, current_speed: float, current_dir: float, ramp_time: float) -> np.ndarray:
+        """The kernel's settings vector (``kernels.PA``)."""
+        line = self.definition
+        anchor = np.array([line.anchor.x, line.anchor.y])
+        eh = np.array(line.fairlead[:2], dtype=float) - anchor
+        eh /= np.hypot(*eh)
+        p = np.zeros(PA.size)
+        p[PA.depth] = line.depth
+        p[PA.current_speed] = current_speed
+        p[PA.current_cos] = math.cos(current_dir)
+        p[PA.current_sin] = math.sin(current_dir)
+        p[PA.ramp_time] = ramp_time
+        p[PA.tol] = line.solver.tolerance
+        p[PA.pos_tol] = line.solver.position_tolerance
+        p[PA.max_iter] = line.solver.max_iterations
+        p[PA.friction_velocity] = line.soil.friction_velocity
+        p[PA.planar] = 1.0 if self.planar else 0.0
+        p[PA.plane_ex], p[PA.plane_ey] = eh
+        p[PA.anchor_fixed] = 1.0 if line.anchor.fixed else 0.0
+        p[PA.anchor_mass] = line.anchor.mass + line.anchor.effective_added_mass(
+            line.water_density)
+        p[PA.anchor_damping] = line.anchor.damping
+        p[PA.anchor_grip] = anchor_weight_in_water(line) * line.soil.lambda_a
+        p[PA.lambda_c] = line.soil.lambda_c
+        p[PA.allow_compression] = 1.0 if line.solver.allow_compression else 0.0
+        p[PA.max_redo] = MAX_REDO
+        p[PA.max_reach] = 1.5 * line.total_length
+        return p
 
     # ---------------------------------------------------------------------------- stepping
     def step(self, t: float, dt: float, fairlead_position, fairlead_velocity=None
@@ -183,14 +220,15 @@ class MooringLine:
 
         Returns the force on the vessel at the fairlead (N, earth frame) at t + dt, as a
         read-only view that the next step overwrites (copy it to keep it).
-        Raises InputError for bad arguments (non-finite, below the seabed, beyond 1.5 line
-        lengths from the anchor) and ConvergenceError when the Newton iteration fails; the
-        line then holds the last internal step that converged (see ``time``).
+        Raises InputError for bad arguments (t must be the line's time: use ``set_state`` to
+        roll back; positions non-finite, below the seabed, beyond 1.5 line lengths from the
+        anchor) and ConvergenceError when the Newton iteration fails; the line then holds the
+        last internal step that converged (see ``time``).
         """
         if dt != self._last_dt:
             self._last_n = self._substeps(dt)
             self._last_dt = dt
-        now = self._fstate[0]  # kernels.FS_TIME
+        now = self._fstate[FS.time]
         if abs(t - now) > 1e-9 * max(1.0, abs(now)) + 1e-12:
             raise InputError("t", t, f"must equal the line's time {float(now)!r} (use set_state "
                                      "to roll back)")
@@ -204,8 +242,8 @@ class MooringLine:
             if status == K.STATUS_BAD_INPUT:
                 raise InputError("fairlead position/velocity", (list(pos), list(vel)),
                                  "must be finite, above the seabed (z > "
-                                 f"{-self._params[K.PA_DEPTH]}) and within "
-                                 f"{self._params[K.PA_MAX_REACH]:.0f} m of the anchor")
+                                 f"{-self._params[PA.depth]}) and within "
+                                 f"{self._params[PA.max_reach]:.0f} m of the anchor")
             self._raise_failure(status)
         return self._force_view
 
@@ -218,20 +256,20 @@ class MooringLine:
 
     def _raise_failure(self, status: int) -> None:
         extra = self._nn + self._ne
-        e = int(self._istate[extra + K.IS_FAIL_ELEMENT])
+        e = int(self._istate[extra + IS.fail_element])
         seg = int(self.mesh.segment_of_element[e]) + 1
         s_mid = 0.5 * (self.mesh.arc_length[e] + self.mesh.arc_length[e + 1])
         what = ("mooring line Newton iteration" if status == K.STATUS_NO_CONVERGENCE
                 else "mooring line (non-finite value)")
-        failed_at = self._fstate[K.FS_TIME] + self.dt_internal
-        strain = self._T / self.mesh.elem[:, 1]
+        failed_at = self._fstate[FS.time] + self.dt_internal
+        strain = self._T / self.mesh.elem[:, ELEM.ea]
         k = int(np.argmax(strain))
         where = (f"element {e + 1} (segment {seg}, {s_mid:.1f} m from the anchor); largest "
                  f"tension {self._T[k] / 1e6:.3g} MN, a strain of {100 * strain[k]:.3g} percent")
         if strain[k] > 0.05:
             where += " (the line is overstretched: it would have broken long before)"
-        raise ConvergenceError(what, failed_at, float(self._fstate[K.FS_RESIDUAL]), where,
-                               int(self._istate[extra + K.IS_LAST_ITER]))
+        raise ConvergenceError(what, failed_at, float(self._fstate[FS.residual]), where,
+                               int(self._istate[extra + IS.last_iter]))
 
     # ------------------------------------------------------------------------------ state
     def get_state(self) -> LineState:
@@ -239,8 +277,10 @@ class MooringLine:
                          self._fstate.copy(), self._out.copy())
 
     def set_state(self, state: LineState) -> None:
-        if state.X.shape != self._X.shape:
-            raise InputError("state", state.X.shape, f"must be of a line with {self._nn} nodes")
+        if not isinstance(state, LineState) or state.X.shape != self._X.shape:
+            got = state.X.shape if isinstance(state, LineState) else type(state).__name__
+            raise InputError("state", got, f"must be a LineState of a line with {self._nn} "
+                                           "nodes (from get_state)")
         self._X[:] = state.X
         self._T[:] = state.T
         self._istate[:] = state.istate
@@ -249,8 +289,17 @@ class MooringLine:
 
     # -------------------------------------------------------------------------- readouts
     @property
+    def outputs(self) -> NamedView:
+        """Every output by name (``interface.OUTPUTS``), a named read-only view updated in
+        place by every step (``.array``: the numpy view)."""
+        return self._outputs
+
+    def output(self, name: str) -> float:
+        return self._outputs[name]
+
+    @property
     def time(self) -> float:
-        return float(self._fstate[K.FS_TIME])
+        return float(self._fstate[FS.time])
 
     @property
     def force(self) -> np.ndarray:
@@ -277,18 +326,15 @@ class MooringLine:
 
     @property
     def anchor_moving(self) -> bool:
-        return bool(self._istate[self._nn + self._ne + K.IS_ANCHOR_MOVING])
-
-    def output(self, name: str) -> float:
-        return float(self._out[getattr(K, "OUT_" + name.upper())])
+        return bool(self._istate[self._nn + self._ne + IS.anchor_moving])
 
     @property
     def tension_fairlead(self) -> float:
-        return float(self._out[K.OUT_T_FAIRLEAD])
+        return float(self._out[OUT.tension_fairlead])
 
     @property
     def tension_anchor(self) -> float:
-        return float(self._out[K.OUT_T_ANCHOR])
+        return float(self._out[OUT.tension_anchor])
 
     @property
     def anchor_position(self) -> np.ndarray:
@@ -296,23 +342,16 @@ class MooringLine:
 
     @property
     def laid_length(self) -> float:
-        return float(self._out[K.OUT_LAID_LENGTH])
+        return float(self._out[OUT.laid_length])
 
     @property
     def iterations(self) -> int:
-        return int(self._out[K.OUT_ITERATIONS])
+        return int(self._out[OUT.iterations])
 
     @property
     def residual(self) -> float:
-        return float(self._out[K.OUT_RESIDUAL])
+        return float(self._out[OUT.residual])
 
     @property
     def holding_force(self) -> float:
-        return float(self._out[K.OUT_HOLDING])
-
-    @property
-    def outputs(self) -> np.ndarray:
-        """All outputs (see kernels.OUT_*), read-only view."""
-        v = self._out.view()
-        v.flags.writeable = False
-        return v
+        return float(self._out[OUT.holding_force])

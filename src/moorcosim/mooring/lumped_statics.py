@@ -22,8 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from .catenary import CatenaryError
-from .mesh import EP_EA, EP_L0, NP_WEIGHT, LineMesh
+from .catenary import CatenaryError, SlackLineError
+from .mesh import ELEM, NODE, LineMesh
 
 
 @dataclass(frozen=True)
@@ -35,13 +35,14 @@ class LumpedStatics:
     V_top: float  # vertical tension of the top element, N
 
 
-def _walk(mesh: LineMesh, H: float, Vtop: float) -> tuple[np.ndarray, int]:
-    """Vertical tension of every element for (H, V_top); index of the touchdown node (-1: none).
+def _walk(mesh: LineMesh, Vtop: float) -> tuple[np.ndarray, int]:
+    """Vertical tension of every element for V_top (it does not depend on H); index of the
+    touchdown node (-1: none).
 
     Elements below the touchdown node carry V = 0.
     """
     ne = mesh.n_elements
-    W = mesh.node[:, NP_WEIGHT]
+    W = mesh.node[:, NODE.weight]
     V = np.zeros(ne)
     V[ne - 1] = Vtop
     td = -1
@@ -61,16 +62,16 @@ def _walk(mesh: LineMesh, H: float, Vtop: float) -> tuple[np.ndarray, int]:
 
 
 def _extent(mesh: LineMesh, H: float, Vtop: float) -> tuple[float, float]:
-    V, _ = _walk(mesh, H, Vtop)
-    l0 = mesh.elem[:, EP_L0]
-    EA = mesh.elem[:, EP_EA]
+    V, _ = _walk(mesh, Vtop)
+    l0 = mesh.elem[:, ELEM.l0]
+    EA = mesh.elem[:, ELEM.ea]
     T = np.sqrt(H * H + V * V)
     stretched = l0 * (1.0 + T / EA)
     return float(np.sum(stretched * H / T)), float(np.sum(stretched * V / T))
 
 
 def _vtop_for_height(mesh: LineMesh, H: float, Z: float) -> float:
-    hi = max(float(np.sum(np.abs(mesh.node[:, NP_WEIGHT]))), 1.0)
+    hi = max(float(np.sum(np.abs(mesh.node[:, NODE.weight]))), 1.0)
     while _extent(mesh, H, hi)[1] <= Z:
         hi *= 2.0
         if hi > 1e20:
@@ -94,7 +95,7 @@ def solve_lumped_statics(mesh: LineMesh, anchor: np.ndarray, fairlead: np.ndarra
     def x_of_h(H: float) -> float:
         return _extent(mesh, H, _vtop_for_height(mesh, H, Z))[0] - X
 
-    scale = max(float(np.sum(np.abs(mesh.node[:, NP_WEIGHT]))), 1.0)
+    scale = max(float(np.sum(np.abs(mesh.node[:, NODE.weight]))), 1.0)
     if H_guess is not None and H_guess > 0.0:
         lo, hi = 0.5 * H_guess, 2.0 * H_guess
         while x_of_h(lo) > 0.0 and lo > 1e-9 * scale:
@@ -102,10 +103,10 @@ def solve_lumped_statics(mesh: LineMesh, anchor: np.ndarray, fairlead: np.ndarra
     else:
         lo, hi = 1e-9 * scale, scale
     if x_of_h(lo) > 0.0:
-        raise CatenaryError("anchor-fairlead distance", X,
-                            "the line is slack: the fairlead is closer to the anchor than the "
-                            "line can lie straight on the seabed")
-    h_max = 10.0 * float(np.max(mesh.elem[:, EP_EA]))
+        raise SlackLineError("anchor-fairlead distance", X,
+                             "the line is slack: the fairlead is closer to the anchor than the "
+                             "line can lie straight on the seabed")
+    h_max = 10.0 * float(np.max(mesh.elem[:, ELEM.ea]))
     while x_of_h(hi) <= 0.0:
         hi *= 2.0
         if hi > h_max:
@@ -113,10 +114,10 @@ def solve_lumped_statics(mesh: LineMesh, anchor: np.ndarray, fairlead: np.ndarra
                                 "the line cannot reach the fairlead")
     H = brentq(x_of_h, lo, hi, xtol=1e-13 * hi, rtol=4 * np.finfo(float).eps, maxiter=500)
     Vtop = _vtop_for_height(mesh, H, Z)
-    V, td = _walk(mesh, H, Vtop)
+    V, td = _walk(mesh, Vtop)
 
-    l0 = mesh.elem[:, EP_L0]
-    EA = mesh.elem[:, EP_EA]
+    l0 = mesh.elem[:, ELEM.l0]
+    EA = mesh.elem[:, ELEM.ea]
     T = np.sqrt(H * H + V * V)
     stretched = l0 * (1.0 + T / EA)
     dx = stretched * H / T

@@ -16,34 +16,37 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..interface import layout
 from .linefile import LineDefinition
 
-# Columns of MeshArrays.node (per-node properties).
-NP_MASS = 0  # structural mass (line share + clump/buoy), kg
-NP_AN = 1  # normal added mass of the line share, kg
-NP_AT = 2  # tangential added mass of the line share, kg
-NP_AISO = 3  # isotropic added mass of a clump/buoy, kg
-NP_CDN = 4  # 0.5 * rho * sum(0.5 * Cdn * D * l0): normal drag factor, N/(m/s)^2
-NP_CDT = 5  # same with Cdt, tangential
-NP_CDISO = 6  # 0.5 * rho * CdA of a clump/buoy, isotropic
-NP_WEIGHT = 7  # weight in water (line share + clump/buoy), N (negative: net buoyancy)
-NP_INV_MN = 8  # 1 / (mass + A_iso + A_n): inverse normal mass, 1/kg (derived, for speed)
-NP_INV_MT = 9  # 1 / (mass + A_iso + A_t): inverse tangential mass
-N_NODE_PROPS = 10
+NODE = layout("NodeColumns", [
+    "mass",  # structural mass (line share + clump/buoy), kg
+    "an",  # normal added mass of the line share, kg
+    "at",  # tangential added mass of the line share, kg
+    "aiso",  # isotropic added mass of a clump/buoy, kg
+    "cdn",  # 0.5 * rho * sum(0.5 * Cdn * D * l0): normal drag factor, N/(m/s)^2
+    "cdt",  # same with Cdt, tangential
+    "cdiso",  # 0.5 * rho * CdA of a clump/buoy, isotropic
+    "weight",  # weight in water (line share + clump/buoy), N (negative: net buoyancy)
+    "inv_mn",  # 1 / (mass + A_iso + A_n): inverse normal mass, 1/kg (derived, for speed)
+    "inv_mt",  # 1 / (mass + A_iso + A_t): inverse tangential mass
+])
+"""Columns of ``LineMesh.node`` (per-node properties)."""
 
-# Columns of MeshArrays.elem.
-EP_L0 = 0  # unstretched element length, m
-EP_EA = 1  # axial stiffness, N
-EP_W = 2  # weight in water per unit length, N/m
-N_ELEM_PROPS = 3
+ELEM = layout("ElementColumns", [
+    "l0",  # unstretched element length, m
+    "ea",  # axial stiffness, N
+    "w",  # weight in water per unit length, N/m
+])
+"""Columns of ``LineMesh.elem`` (per-element properties)."""
 
 
 @dataclass(frozen=True)
 class LineMesh:
     """Per-node and per-element property arrays of one line (float64, C order)."""
 
-    node: np.ndarray  # (n_nodes, N_NODE_PROPS)
-    elem: np.ndarray  # (n_elements, N_ELEM_PROPS)
+    node: np.ndarray  # (n_nodes, NODE.size)
+    elem: np.ndarray  # (n_elements, ELEM.size)
     segment_of_element: np.ndarray  # (n_elements,) int, 0-based segment index
     joint_nodes: np.ndarray  # (n_segments - 1,) int: node index of each joint
     arc_length: np.ndarray  # (n_nodes,) unstretched arc length from the anchor, m
@@ -62,8 +65,8 @@ def build_mesh(line: LineDefinition) -> LineMesh:
     rho = line.water_density
     ne = line.n_elements
     nn = ne + 1
-    node = np.zeros((nn, N_NODE_PROPS))
-    elem = np.zeros((ne, N_ELEM_PROPS))
+    node = np.zeros((nn, NODE.size))
+    elem = np.zeros((ne, ELEM.size))
     seg_of = np.zeros(ne, dtype=np.int64)
     joint_nodes = np.zeros(max(len(line.segments) - 1, 0), dtype=np.int64)
     arc = np.zeros(nn)
@@ -77,29 +80,31 @@ def build_mesh(line: LineDefinition) -> LineMesh:
         cdn = 0.5 * rho * seg.Cdn * seg.diameter * l0
         cdt = 0.5 * rho * seg.Cdt * seg.diameter * l0
         for _ in range(seg.elements):
-            elem[e] = (l0, seg.EA, w)
+            elem[e, ELEM.l0] = l0
+            elem[e, ELEM.ea] = seg.EA
+            elem[e, ELEM.w] = w
             seg_of[e] = si
             for nd in (e, e + 1):
-                node[nd, NP_MASS] += 0.5 * seg.mass_per_length * l0
-                node[nd, NP_AN] += 0.5 * an
-                node[nd, NP_AT] += 0.5 * at
-                node[nd, NP_CDN] += 0.5 * cdn
-                node[nd, NP_CDT] += 0.5 * cdt
-                node[nd, NP_WEIGHT] += 0.5 * w * l0
+                node[nd, NODE.mass] += 0.5 * seg.mass_per_length * l0
+                node[nd, NODE.an] += 0.5 * an
+                node[nd, NODE.at] += 0.5 * at
+                node[nd, NODE.cdn] += 0.5 * cdn
+                node[nd, NODE.cdt] += 0.5 * cdt
+                node[nd, NODE.weight] += 0.5 * w * l0
             arc[e + 1] = arc[e] + l0
             e += 1
         if si < len(line.segments) - 1:
             joint_nodes[si] = e
     for jt in line.joints:
         nd = joint_nodes[jt.after_segment - 1]
-        node[nd, NP_MASS] += jt.mass
-        node[nd, NP_AISO] += jt.Ca * rho * jt.volume
-        node[nd, NP_CDISO] += 0.5 * rho * jt.CdA
+        node[nd, NODE.mass] += jt.mass
+        node[nd, NODE.aiso] += jt.Ca * rho * jt.volume
+        node[nd, NODE.cdiso] += 0.5 * rho * jt.CdA
         wj = jt.weight_in_water(rho)
-        node[nd, NP_WEIGHT] += wj
-    m = node[:, NP_MASS] + node[:, NP_AISO]
-    node[:, NP_INV_MN] = 1.0 / (m + node[:, NP_AN])
-    node[:, NP_INV_MT] = 1.0 / (m + node[:, NP_AT])
+        node[nd, NODE.weight] += wj
+    m = node[:, NODE.mass] + node[:, NODE.aiso]
+    node[:, NODE.inv_mn] = 1.0 / (m + node[:, NODE.an])
+    node[:, NODE.inv_mt] = 1.0 / (m + node[:, NODE.at])
     return LineMesh(node=node, elem=elem, segment_of_element=seg_of, joint_nodes=joint_nodes,
                     arc_length=arc)
 

@@ -20,18 +20,17 @@ import math
 import numpy as np
 from numba import njit
 
-# state layout shared with model.py
-IX, IY, IPSI, IU, IV, IR, IZ, IPHI, ITH, IZD, IPHID, ITHD = range(12)
-N_STATE = 12
+from ..jit import guard_cache
+from .interface import STATE
 
 
 @njit(cache=True)
 def fairlead_kinematics(s: np.ndarray, z_G: float, fl: np.ndarray, pos: np.ndarray,
                         vel: np.ndarray) -> None:
     """Earth-frame positions and velocities (n x 3, written into ``pos``, ``vel``)."""
-    psi = s[IPSI]
-    phi = s[IPHI]
-    th = s[ITH]
+    psi = s[STATE.yaw]
+    phi = s[STATE.roll]
+    th = s[STATE.pitch]
     cps = math.cos(psi)
     sps = math.sin(psi)
     cth = math.cos(th)
@@ -47,18 +46,18 @@ def fairlead_kinematics(s: np.ndarray, z_G: float, fl: np.ndarray, pos: np.ndarr
     r20 = -sth
     r21 = cth * sph
     r22 = cth * cph
-    u = s[IU]
-    v = s[IV]
+    u = s[STATE.u]
+    v = s[STATE.v]
     vgx = u * cps - v * sps
     vgy = u * sps + v * cps
-    vgz = s[IZD]
+    vgz = s[STATE.heave_rate]
     # angular velocity, earth frame
-    wx = -s[ITHD] * sps + s[IPHID] * cps * cth
-    wy = s[ITHD] * cps + s[IPHID] * sps * cth
-    wz = s[IR] - s[IPHID] * sth
-    gx = s[IX]
-    gy = s[IY]
-    gz = z_G + s[IZ]
+    wx = -s[STATE.pitch_rate] * sps + s[STATE.roll_rate] * cps * cth
+    wy = s[STATE.pitch_rate] * cps + s[STATE.roll_rate] * sps * cth
+    wz = s[STATE.r] - s[STATE.roll_rate] * sth
+    gx = s[STATE.x]
+    gy = s[STATE.y]
+    gz = z_G + s[STATE.z]
     for j in range(fl.shape[0]):
         bx = fl[j, 0]
         by = fl[j, 1]
@@ -83,3 +82,6 @@ def rotation_matrix(yaw: float, pitch: float, roll: float) -> np.ndarray:
     Ry = np.array([[cy, 0.0, sy], [0.0, 1.0, 0.0], [-sy, 0.0, cy]])
     Rx = np.array([[1.0, 0.0, 0.0], [0.0, cx, -sx], [0.0, sx, cx]])
     return Rz @ Ry @ Rx
+
+
+guard_cache(globals())  # layouts and inlined functions come from other files (moorcosim.jit)

@@ -1,26 +1,7 @@
 """The vessel model: MMG horizontal motions and linear vertical motions (thesis 2.5-2.7, 3.3).
 
-State (earth-frame position and heading, body-frame velocities, vertical motions)::
-
-    x0, y0, psi, u, v, r, heave, roll, pitch, heave_rate, roll_rate, pitch_rate
-
-Horizontal plane, eq. 2.134 (with the relative current of eq. 2.100-2.102; u_c, v_c are the
-body components of the current velocity, u* = u - u_c, v* = v - v_c):
-
-    (m + m_x) du/dt = X + (m + m_y) v r + (m_x - m_y) v_c r
-    (m + m_y) dv/dt = Y - (m + m_x) u r - (m_y - m_x) u_c r
-    (I_zz + i_zz) dr/dt = N
-    X = X_H + X_W + X_T (+ X_D optional),  Y = Y_H + Y_W + Y_T + Y_D,  N = N_H + N_W + N_T + N_D
-
-and eq. 2.139-2.140 for psi, x0, y0. Vertical, eq. 2.135/2.141 in dimensional form with the table
-coefficients at the wave frequency: (M + A) q'' + B q' + C q = Re(a E(mu) e^{i(k.x_G - omega t)})
-for q = (heave, roll, pitch), mu = chi_from + pi - psi at every stage.
-
-Time integration: classical RK4 over all twelve states at the coupling step, with the fairlead
-forces held constant in the earth frame over the step (zero-order hold of the FMU input); the
-fairlead lever arms and the body components of the forces rotate with psi inside the step.
-docs/vessel.md gives the reasons (fourth order, explicit, no iteration, the coupling with the
-lines is explicit anyway; stable for omega dt < 2.8, i.e. dt < 4 s for a 10 s heave period).
+``Vessel`` holds a vessel's parameters and state and steps it with the fairlead forces; the
+equations and the time integration are in ``kernels.py``, its variables in ``interface.toml``.
 """
 
 from __future__ import annotations
@@ -30,84 +11,35 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
-from numba import njit
 
 from ..constants import GRAVITY
-from ..environment.ramp import ramp_factor
 from ..environment.waves import RegularWave
 from ..errors import InputError, MoorcosimError
+from ..interface import NamedView
+from . import kernels as K
 from .added_mass import motora_surge
 from .definition import VesselDefinition, load_vessel
 from .environment import Environment
-from .hull_forces import hull_lateral
-from .kinematics import (
-    IPHI,
-    IPHID,
-    IPSI,
-    IR,
-    ITH,
-    ITHD,
-    IU,
-    IV,
-    IX,
-    IY,
-    IZ,
-    IZD,
-    N_STATE,
-    fairlead_kinematics,
-)
-from .seakeeping import (
-    H_COLS,
-    H_DN,
-    H_DX,
-    H_DY,
-    H_E,
-    SeakeepingCoefficients,
-    coefficients_at,
-    heading_row,
-    read_table_file,
-)
-from .wind import wind_force
+from .interface import LOAD, LOAD_SOURCES, OUT, STATE
+from .kernels import PV, WK
+from .seakeeping import H_COLS, SeakeepingCoefficients, coefficients_at, read_table_file
 
-# ------------------------------------------------------------------ packed parameter layout
-(P_QLD, P_QL2D, P_L, P_XUU, P_M, P_MX, P_MY, P_IZT, P_QAT, P_QAL, P_LOA, P_XG,
- P_VC, P_ALPHA, P_VW, P_NU, P_AMP, P_CHI, P_OMEGA, P_K, P_PHASE, P_RAMP_T, P_RAMP_DIRS,
- P_HORIZ, P_VERT, P_MOOR3D, P_ROLLYAW, P_SURGE_DRIFT, P_ZG, P_A46, P_B46) = range(31)
-P_MINV = 31  # 9: (M + A)^-1, row-major, heave/roll/pitch
-P_B = 40  # 9
-P_C = 49  # 9
-P_KIJ = 58  # 12
-P_MUTO = 70  # 24
-P_FUJ = 94  # 10
-N_PARAMS = 104
-
-# loads record layout (body frame, N and N m)
-LOAD_NAMES = ("hull", "wind", "drift", "mooring")
-L_VERT = 12  # 3: wave excitation on heave, roll, pitch
-L_VMOOR = 15  # 3: mooring heave force, roll and pitch moments (mooring_3d)
-L_RAMP = 18
-L_MU = 19
-L_BETA = 20
-N_LOADS = 21
-
-# work rows
-W_K1, W_K2, W_K3, W_K4, W_TMP, W_ROW = 1, 2, 3, 4, 5, 6
-
-STATE_NAMES = ("x", "y", "psi", "u", "v", "r", "heave", "roll", "pitch", "heave_rate",
-               "roll_rate", "pitch_rate")
+STATE_NAMES = tuple(n for n in STATE._fields if n != "size")
+"""The twelve states in the order of the state vector (``interface.STATES``)."""
 
 
 @dataclass(frozen=True)
 class VesselState:
-    """The twelve states (SI; angles in rad; u, v, r in the body frame)."""
+    """The twelve states (SI; angles in rad; u, v, r in the body frame): the fields of
+    ``interface.STATES``, by the same names (yaw is the thesis's psi, z its heave)."""
 
     x: float = 0.0
     y: float = 0.0
-    psi: float = 0.0
+    yaw: float = 0.0
     u: float = 0.0
     v: float = 0.0
     r: float = 0.0
-    heave: float = 0.0
+    z: float = 0.0
     roll: float = 0.0
     pitch: float = 0.0
     heave_rate: float = 0.0
@@ -119,196 +51,22 @@ class VesselState:
 
     @classmethod
     def from_array(cls, a: np.ndarray) -> VesselState:
-        return cls(**{n: float(a[i]) for i, n in enumerate(STATE_NAMES)})
+        return cls(**{n: float(a[getattr(STATE, n)]) for n in STATE_NAMES})
 
 
-@njit(cache=True)
-def _derivs(t: float, s: np.ndarray, P: np.ndarray, H: np.ndarray, fl: np.ndarray,
-            F: np.ndarray, ds: np.ndarray, row: np.ndarray, loads: np.ndarray,
-            record: bool) -> None:
-    ramp = ramp_factor(t, P[P_RAMP_T])
-    dirs = ramp if P[P_RAMP_DIRS] > 0.0 else 1.0
-    Vc = P[P_VC] * ramp
-    alpha = P[P_ALPHA] * dirs
-    Vw = P[P_VW] * ramp
-    nu = P[P_NU] * dirs
-    amp = P[P_AMP] * ramp
-    chi = P[P_CHI] * dirs
-    psi = s[IPSI]
-    u = s[IU]
-    v = s[IV]
-    r = s[IR]
-    cps = math.cos(psi)
-    sps = math.sin(psi)
+@dataclass(frozen=True)
+class VesselSnapshot:
+    """What ``Vessel.get_state`` returns and ``set_state`` restores (copies): the time, the
+    output array (the states, then the loads record) and the fairlead kinematics."""
 
-    # relative current (eq. 2.100)
-    uc = -Vc * math.cos(psi - alpha)
-    vc = Vc * math.sin(psi - alpha)
-    ur = u - uc
-    vr = v - vc
-    # hull (eq. 2.104-2.116)
-    XH = P[P_QLD] * P[P_XUU] * ur * abs(ur)
-    yc, nc = hull_lateral(ur, vr, r * P[P_L], P[P_KIJ:P_KIJ + 12],
-                          P[P_MUTO:P_MUTO + 24].reshape((4, 6)))
-    YH = P[P_QLD] * yc
-    NH = P[P_QL2D] * nc
-    # wind (eq. 2.117-2.120)
-    XW, YW, NW = wind_force(u, v, psi, Vw, nu, P[P_FUJ:P_FUJ + 10], P[P_QAT], P[P_QAL],
-                            P[P_LOA], P[P_XG])
-    # waves: relative heading and table row (eq. 2.130-2.132)
-    mu = chi + math.pi - psi
-    heading_row(H, mu, row)
-    a2 = amp * amp
-    XD = a2 * row[H_DX] if P[P_SURGE_DRIFT] > 0.0 else 0.0
-    YD = a2 * row[H_DY]
-    ND = a2 * row[H_DN]
-    # mooring (eq. 2.133, with the body components of the earth-frame fairlead forces)
-    XT = 0.0
-    YT = 0.0
-    NT = 0.0
-    FZ = 0.0
-    KT = 0.0
-    MT = 0.0
-    for j in range(fl.shape[0]):
-        fx = F[j, 0]
-        fy = F[j, 1]
-        xj = fx * cps + fy * sps
-        yj = -fx * sps + fy * cps
-        XT += xj
-        YT += yj
-        NT += fl[j, 0] * yj - fl[j, 1] * xj
-        FZ += F[j, 2]
-        KT += fl[j, 1] * F[j, 2] - fl[j, 2] * yj
-        MT += fl[j, 2] * xj - fl[j, 0] * F[j, 2]
-    X = XH + XW + XT + XD
-    Y = YH + YW + YT + YD
-    N = NH + NW + NT + ND
+    time: float
+    values: np.ndarray
+    positions: np.ndarray
+    velocities: np.ndarray
 
-    dr = 0.0
-    if P[P_HORIZ] > 0.0:
-        m = P[P_M]
-        mx = P[P_MX]
-        my = P[P_MY]
-        ds[IX] = u * cps - v * sps
-        ds[IY] = u * sps + v * cps
-        ds[IPSI] = r
-        ds[IU] = (X + (m + my) * v * r + (mx - my) * vc * r) / (m + mx)
-        ds[IV] = (Y - (m + mx) * u * r - (my - mx) * uc * r) / (m + my)
-        dr = N / P[P_IZT]
-        ds[IR] = dr
-    else:
-        for i in range(6):
-            ds[i] = 0.0
-
-    e0 = 0.0
-    e1 = 0.0
-    e2 = 0.0
-    if P[P_VERT] > 0.0:
-        chi_to = chi + math.pi
-        ph = (P[P_K] * (s[IX] * math.cos(chi_to) + s[IY] * math.sin(chi_to))
-              - P[P_OMEGA] * t + P[P_PHASE])
-        c = math.cos(ph)
-        sn = math.sin(ph)
-        e0 = amp * (row[H_E] * c - row[H_E + 1] * sn)
-        e1 = amp * (row[H_E + 2] * c - row[H_E + 3] * sn)
-        e2 = amp * (row[H_E + 4] * c - row[H_E + 5] * sn)
-        f0 = e0
-        f1 = e1
-        f2 = e2
-        if P[P_MOOR3D] > 0.0:
-            f0 += FZ
-            f1 += KT
-            f2 += MT
-        if P[P_ROLLYAW] > 0.0:
-            f1 -= P[P_A46] * dr + P[P_B46] * r
-        q0 = s[IZ]
-        q1 = s[IPHI]
-        q2 = s[ITH]
-        d0 = s[IZD]
-        d1 = s[IPHID]
-        d2 = s[ITHD]
-        Bm = P[P_B:P_B + 9]
-        Cm = P[P_C:P_C + 9]
-        g0 = f0 - (Bm[0] * d0 + Bm[1] * d1 + Bm[2] * d2) - (Cm[0] * q0 + Cm[1] * q1 + Cm[2] * q2)
-        g1 = f1 - (Bm[3] * d0 + Bm[4] * d1 + Bm[5] * d2) - (Cm[3] * q0 + Cm[4] * q1 + Cm[5] * q2)
-        g2 = f2 - (Bm[6] * d0 + Bm[7] * d1 + Bm[8] * d2) - (Cm[6] * q0 + Cm[7] * q1 + Cm[8] * q2)
-        Mi = P[P_MINV:P_MINV + 9]
-        ds[IZ] = d0
-        ds[IPHI] = d1
-        ds[ITH] = d2
-        ds[IZD] = Mi[0] * g0 + Mi[1] * g1 + Mi[2] * g2
-        ds[IPHID] = Mi[3] * g0 + Mi[4] * g1 + Mi[5] * g2
-        ds[ITHD] = Mi[6] * g0 + Mi[7] * g1 + Mi[8] * g2
-    else:
-        for i in range(6, 12):
-            ds[i] = 0.0
-
-    if record:
-        loads[0] = XH
-        loads[1] = YH
-        loads[2] = NH
-        loads[3] = XW
-        loads[4] = YW
-        loads[5] = NW
-        loads[6] = XD
-        loads[7] = YD
-        loads[8] = ND
-        loads[9] = XT
-        loads[10] = YT
-        loads[11] = NT
-        loads[L_VERT] = e0
-        loads[L_VERT + 1] = e1
-        loads[L_VERT + 2] = e2
-        loads[L_VMOOR] = FZ if P[P_MOOR3D] > 0.0 else 0.0
-        loads[L_VMOOR + 1] = KT if P[P_MOOR3D] > 0.0 else 0.0
-        loads[L_VMOOR + 2] = MT if P[P_MOOR3D] > 0.0 else 0.0
-        loads[L_RAMP] = ramp
-        loads[L_MU] = mu % (2.0 * math.pi)
-        loads[L_BETA] = math.atan2(-vr, ur)
-
-
-@njit(cache=True)
-def _step(W: np.ndarray, t: float, dt: float, P: np.ndarray, H: np.ndarray, fl: np.ndarray,
-          F: np.ndarray, pos: np.ndarray, vel: np.ndarray, loads: np.ndarray) -> int:
-    """One RK4 step of the twelve states in W[0]; W[1:7] is scratch. 0 = ok."""
-    for j in range(F.shape[0]):
-        for c in range(3):
-            if not math.isfinite(F[j, c]):
-                return 2
-    s = W[0]
-    k1 = W[W_K1]
-    k2 = W[W_K2]
-    k3 = W[W_K3]
-    k4 = W[W_K4]
-    tmp = W[W_TMP]
-    row = W[W_ROW]
-    n = s.shape[0]
-    _derivs(t, s, P, H, fl, F, k1, row, loads, True)
-    for i in range(n):
-        tmp[i] = s[i] + 0.5 * dt * k1[i]
-    _derivs(t + 0.5 * dt, tmp, P, H, fl, F, k2, row, loads, False)
-    for i in range(n):
-        tmp[i] = s[i] + 0.5 * dt * k2[i]
-    _derivs(t + 0.5 * dt, tmp, P, H, fl, F, k3, row, loads, False)
-    for i in range(n):
-        tmp[i] = s[i] + dt * k3[i]
-    _derivs(t + dt, tmp, P, H, fl, F, k4, row, loads, False)
-    for i in range(n):
-        tmp[i] = s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-        if not math.isfinite(tmp[i]):
-            return 1
-    for i in range(n):
-        s[i] = tmp[i]
-    fairlead_kinematics(s, P[P_ZG], fl, pos, vel)
-    return 0
-
-
-@njit(cache=True)
-def _evaluate(W: np.ndarray, t: float, P: np.ndarray, H: np.ndarray, fl: np.ndarray,
-              F: np.ndarray, pos: np.ndarray, vel: np.ndarray, loads: np.ndarray) -> None:
-    """Loads and fairlead kinematics at the current state, without stepping."""
-    _derivs(t, W[0], P, H, fl, F, W[W_K1], W[W_ROW], loads, True)
-    fairlead_kinematics(W[0], P[P_ZG], fl, pos, vel)
+    @property
+    def state(self) -> VesselState:
+        return VesselState.from_array(self.values[:STATE.size])
 
 
 class Vessel:
@@ -350,28 +108,12 @@ class Vessel:
             definition = load_vessel(definition)
         self.definition = vd = definition
         self.environment = env = environment if environment is not None else Environment()
-        fl = np.zeros((0, 3)) if fairleads is None else np.array(fairleads, dtype=float)
-        if fl.ndim == 1 and fl.size == 0:
-            fl = fl.reshape(0, 3)
-        if fl.ndim != 2 or fl.shape[1] != 3 or not np.all(np.isfinite(fl)):
-            raise InputError("fairleads", fairleads, "must be finite (n, 3) body coordinates")
-        self.fairleads = np.ascontiguousarray(fl)
-        self.n_fairleads = n = fl.shape[0]
-
+        self.fairleads = _fairlead_array(fairleads)
+        self.n_fairleads = n = self.fairleads.shape[0]
         self.wave = RegularWave.from_parameters(env.wave_height, env.wave_lambda_over_L,
                                                 env.wave_period, env.wave_dir, vd.L_pp,
                                                 env.wave_phase)
-        if isinstance(tables, str) and not tables.strip():
-            tables = None  # an empty FMU String parameter: the vessel file's table, if any
-        if tables is None and vd.table_file is not None:
-            tables = vd.table_file
-        self.coefficients: SeakeepingCoefficients | None = None
-        if tables is not None:
-            ds = read_table_file(tables) if isinstance(tables, str | Path) else tables
-            self.coefficients = coefficients_at(ds, self.wave.wavelength, vd.L_pp)
-        if self.coefficients is None and env.wave_height > 0.0:
-            raise InputError("table_file", None, "waves (wave_height > 0) need a hydrodynamic "
-                                                 "table file")
+        self.coefficients = self._read_coefficients(tables)
         self.m_x, self.m_y, self.i_zz = self._added_masses()
         self.P = self._pack(horizontal, vertical and self.coefficients is not None, mooring_3d,
                             roll_yaw_coupling, surge_drift)
@@ -380,19 +122,40 @@ class Vessel:
         else:
             self.H = np.zeros((2, H_COLS))
             self.H[1, 0] = 2.0 * math.pi
-        self._W = np.zeros((7, N_STATE))
+        self._W = np.zeros((WK.size, STATE.size))
+        self._values = np.zeros(OUT.size)  # the states, then the loads record
+        self._s = self._values[:STATE.size]
+        self._loads = self._values[STATE.size:]
+        self._loads_new = np.zeros(LOAD.size)  # the step's record, kept only on success
+        self._outputs = NamedView(self._values, OUT)
         self._pos = np.zeros((n, 3))
         self._vel = np.zeros((n, 3))
-        self._loads = np.zeros(N_LOADS)
         self._zero_forces = np.zeros((n, 3))
         self._fshape = (n, 3)
         self.time = 0.0
-        self._W[0] = (initial_state or VesselState()).to_array()
-        if not np.all(np.isfinite(self._W[0])):
+        self._s[:] = (initial_state or VesselState()).to_array()
+        if not np.all(np.isfinite(self._s)):
             raise InputError("initial_state", initial_state, "must be finite")
         self.evaluate(self._zero_forces)
 
     # ------------------------------------------------------------------ construction helpers
+    def _read_coefficients(self, tables) -> SeakeepingCoefficients | None:
+        """The table's coefficients at the wave's frequency; ``None`` or "" (an empty FMU
+        String parameter) means the vessel file's table, if it has one."""
+        vd = self.definition
+        if isinstance(tables, str) and not tables.strip():
+            tables = None
+        if tables is None and vd.table_file is not None:
+            tables = vd.table_file
+        coefficients = None
+        if tables is not None:
+            ds = read_table_file(tables) if isinstance(tables, str | Path) else tables
+            coefficients = coefficients_at(ds, self.wave.wavelength, vd.L_pp)
+        if coefficients is None and self.environment.wave_height > 0.0:
+            raise InputError("table_file", None, "waves (wave_height > 0) need a hydrodynamic "
+                                                 "table file")
+        return coefficients
+
     def _added_masses(self) -> tuple[float, float, float]:
         vd = self.definition
         if vd.added_mass_method != "table":
@@ -407,63 +170,70 @@ class Vessel:
 
     def _pack(self, horizontal: bool, vertical: bool, moor3d: bool, rollyaw: bool,
               surge_drift: bool) -> np.ndarray:
+        """The kernel's parameter vector (``kernels.PV``)."""
         vd, env, wave = self.definition, self.environment, self.wave
-        P = np.zeros(N_PARAMS)
-        P[P_QLD] = 0.5 * vd.rho_water * vd.L_pp * vd.d
-        P[P_QL2D] = 0.5 * vd.rho_water * vd.L_pp**2 * vd.d
-        P[P_L] = vd.L_pp
-        P[P_XUU] = vd.X_uu
-        P[P_M] = vd.mass
-        P[P_MX] = self.m_x
-        P[P_MY] = self.m_y
-        P[P_IZT] = vd.I_zz + self.i_zz
-        P[P_QAT] = 0.5 * vd.rho_air * vd.A_T
-        P[P_QAL] = 0.5 * vd.rho_air * vd.A_L
-        P[P_LOA] = vd.L_oa
-        P[P_XG] = vd.x_G
-        P[P_VC] = env.current_speed
-        P[P_ALPHA] = env.current_dir
-        P[P_VW] = env.wind_speed
-        P[P_NU] = env.wind_dir
-        P[P_AMP] = wave.amplitude
-        P[P_CHI] = env.wave_dir
-        P[P_OMEGA] = wave.omega
-        P[P_K] = wave.wavenumber
-        P[P_PHASE] = wave.phase
-        P[P_RAMP_T] = env.ramp_time
-        P[P_RAMP_DIRS] = float(env.ramp_directions)
-        P[P_HORIZ] = float(horizontal)
-        P[P_VERT] = float(vertical)
-        P[P_MOOR3D] = float(moor3d)
-        P[P_ROLLYAW] = float(rollyaw)
-        P[P_SURGE_DRIFT] = float(surge_drift)
-        P[P_ZG] = vd.z_G
-        P[P_KIJ:P_KIJ + 12] = vd.kijima
-        P[P_MUTO:P_MUTO + 24] = np.asarray(vd.muto, dtype=float).ravel()
-        P[P_FUJ:P_FUJ + 10] = vd.fujiwara
-        c = self.coefficients
-        if c is not None:
-            M = self.rigid_body_matrix() + c.A
-            B = c.B.copy()
-            for i, zeta in enumerate(vd.damping_ratio):
-                if zeta > 0.0:
-                    B[i, i] += 2.0 * zeta * math.sqrt(max(c.C[i, i], 0.0) * M[i, i])
-            try:
-                Minv = np.linalg.inv(M)
-            except np.linalg.LinAlgError as exc:
-                raise InputError("table_file", "added_mass", "M + A (heave, roll, pitch) is "
-                                                             "singular") from exc
-            P[P_MINV:P_MINV + 9] = Minv.ravel()
-            P[P_B:P_B + 9] = B.ravel()
-            P[P_C:P_C + 9] = c.C.ravel()
-            P[P_A46] = c.A46
-            P[P_B46] = c.B46
+        P = np.zeros(PV.size)
+        scalars = {
+            # hull (eq. 2.104-2.116): 0.5 rho L d and 0.5 rho L^2 d, masses and inertia
+            "qld": 0.5 * vd.rho_water * vd.L_pp * vd.d, "L": vd.L_pp, "xuu": vd.X_uu,
+            "ql2d": 0.5 * vd.rho_water * vd.L_pp**2 * vd.d, "m": vd.mass, "mx": self.m_x,
+            "my": self.m_y, "izt": vd.I_zz + self.i_zz, "zg": vd.z_G,
+            # wind (eq. 2.117-2.120): 0.5 rho_air A_T, 0.5 rho_air A_L
+            "qat": 0.5 * vd.rho_air * vd.A_T, "qal": 0.5 * vd.rho_air * vd.A_L,
+            "loa": vd.L_oa, "xg": vd.x_G,
+            # environment and the regular wave
+            "vc": env.current_speed, "alpha": env.current_dir, "vw": env.wind_speed,
+            "nu": env.wind_dir, "amp": wave.amplitude, "chi": env.wave_dir,
+            "omega": wave.omega, "k": wave.wavenumber, "phase": wave.phase,
+            "ramp_t": env.ramp_time, "ramp_dirs": env.ramp_directions,
+            # switches
+            "horiz": horizontal, "vert": vertical, "moor3d": moor3d, "rollyaw": rollyaw,
+            "surge_drift": surge_drift,
+        }
+        for name, value in scalars.items():
+            P[getattr(PV, name)] = float(value)
+        P[PV.kij:PV.kij_end] = vd.kijima
+        P[PV.muto:PV.muto_end] = np.asarray(vd.muto, dtype=float).ravel()
+        P[PV.fuj:PV.fuj_end] = vd.fujiwara
+        if self.coefficients is not None:
+            self._pack_vertical(P)
         return P
+
+    def _pack_vertical(self, P: np.ndarray) -> None:
+        """(M + A)^-1, B (with the vessel file's extra damping ratios) and C of heave, roll,
+        pitch, and the roll-yaw coupling terms, from the table."""
+        c = self.coefficients
+        M = self.rigid_body_matrix() + c.A
+        B = c.B.copy()
+        for i, zeta in enumerate(self.definition.damping_ratio):
+            if zeta > 0.0:
+                B[i, i] += 2.0 * zeta * math.sqrt(max(c.C[i, i], 0.0) * M[i, i])
+        try:
+            Minv = np.linalg.inv(M)
+        except np.linalg.LinAlgError as exc:
+            raise InputError("table_file", "added_mass", "M + A (heave, roll, pitch) is "
+                                                         "singular") from exc
+        P[PV.minv:PV.minv_end] = Minv.ravel()
+        P[PV.b:PV.b_end] = B.ravel()
+        P[PV.c:PV.c_end] = c.C.ravel()
+        P[PV.a46] = c.A46
+        P[PV.b46] = c.B46
 
     def rigid_body_matrix(self) -> np.ndarray:
         """Rigid-body mass matrix of (heave, roll, pitch) about G: diag(m, I_xx, I_yy)."""
         vd = self.definition
         return np.diag([vd.mass, vd.I_xx, vd.I_yy])
+
+    def _forces(self, forces: np.ndarray | None) -> np.ndarray:
+        """``forces`` as the kernel takes them (n x 3, float64, C order), checked for shape."""
+        if forces is None:
+            return self._zero_forces
+        if not (isinstance(forces, np.ndarray) and forces.dtype == np.float64
+                and forces.flags.c_contiguous):
+            forces = np.ascontiguousarray(forces, dtype=float)
+        if forces.shape != self._fshape:
+            raise InputError("fairlead_forces", forces.shape, f"must have shape {self._fshape}")
+        return forces
 
     # ------------------------------------------------------------------ stepping
     def step(self, t: float, dt: float, forces: np.ndarray | None = None
@@ -471,22 +241,24 @@ class Vessel:
         """Advance from t to t + dt under the fairlead forces (n x 3, earth frame, N, ON the
         vessel, held constant over the step). Returns the fairlead positions and velocities
         at t + dt (n x 3, earth frame; views of internal buffers, overwritten by the next call).
+
+        Raises InputError for bad arguments (t must be the vessel's time: use ``set_state``
+        to roll back) and MoorcosimError when the state would become non-finite (it is kept
+        at t).
         """
-        if forces is None:
-            forces = self._zero_forces
-        elif not (isinstance(forces, np.ndarray) and forces.dtype == np.float64
-                  and forces.flags.c_contiguous):
-            forces = np.ascontiguousarray(forces, dtype=float)
-        if forces.shape != self._fshape:
-            raise InputError("fairlead_forces", forces.shape, f"must have shape {self._fshape}")
+        forces = self._forces(forces)
         if not dt > 0.0:
             raise InputError("dt", dt, "must be > 0")
-        status = _step(self._W, t, dt, self.P, self.H, self.fairleads, forces, self._pos,
-                       self._vel, self._loads)
-        if status:
-            if status == 2:
-                bad = forces[~np.isfinite(forces).all(axis=1)]
-                raise InputError("fairlead_forces", bad.tolist(), "must be finite numbers (N)")
+        now = self.time
+        if abs(t - now) > 1e-9 * max(1.0, abs(now)) + 1e-12:
+            raise InputError("t", t, f"must equal the vessel's time {now!r} (use set_state to "
+                                     "roll back)")
+        status = K.step(self._s, self._W, t, dt, self.P, self.H, self.fairleads, forces,
+                        self._pos, self._vel, self._loads, self._loads_new)
+        if status == K.STATUS_NOT_FINITE_FORCE:
+            bad = forces[~np.isfinite(forces).all(axis=1)]
+            raise InputError("fairlead_forces", bad.tolist(), "must be finite numbers (N)")
+        if status != K.STATUS_OK:
             raise MoorcosimError(f"vessel state became non-finite in the step from t = {t:.6g}"
                                  f" s (dt = {dt:g} s); the state is kept at t")
         self.time = t + dt
@@ -494,11 +266,9 @@ class Vessel:
 
     def evaluate(self, forces: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Loads and fairlead kinematics at the current state (no step): for initialisation."""
-        f = self._zero_forces if forces is None else np.ascontiguousarray(forces, dtype=float)
-        if f.shape != self._fshape:
-            raise InputError("fairlead_forces", f.shape, f"must have shape {self._fshape}")
-        _evaluate(self._W, self.time, self.P, self.H, self.fairleads, f, self._pos, self._vel,
-                  self._loads)
+        f = self._forces(None if forces is None else np.ascontiguousarray(forces, dtype=float))
+        K.evaluate(self._s, self._W, self.time, self.P, self.H, self.fairleads, f, self._pos,
+                   self._vel, self._loads)
         return self._pos, self._vel
 
     def settle_vertical(self, forces: np.ndarray) -> VesselState:
@@ -506,47 +276,59 @@ class Vessel:
         vertical force and moments (as ``mooring_3d`` applies them); rates to zero."""
         if self.coefficients is None:
             raise InputError("table_file", None, "settle_vertical needs a hydrodynamic table")
-        f = np.ascontiguousarray(forces, dtype=float)
-        if f.shape != self._fshape:
-            raise InputError("fairlead_forces", f.shape, f"must have shape {self._fshape}")
+        f = self._forces(np.ascontiguousarray(forces, dtype=float))
         fl = self.fairleads
-        psi = self._W[0, IPSI]
+        psi = self._s[STATE.yaw]
         xj = f[:, 0] * math.cos(psi) + f[:, 1] * math.sin(psi)
         yj = -f[:, 0] * math.sin(psi) + f[:, 1] * math.cos(psi)
         rhs = np.array([f[:, 2].sum(), np.sum(fl[:, 1] * f[:, 2] - fl[:, 2] * yj),
                         np.sum(fl[:, 2] * xj - fl[:, 0] * f[:, 2])])
         q = np.linalg.solve(self.coefficients.C, rhs)
-        self._W[0, IZ:IZ + 3] = q
-        self._W[0, IZD:IZD + 3] = 0.0
+        for name, value in zip(("z", "roll", "pitch"), q, strict=True):
+            self._s[getattr(STATE, name)] = value
+        for name in ("heave_rate", "roll_rate", "pitch_rate"):
+            self._s[getattr(STATE, name)] = 0.0
         self.evaluate(f)
         return self.state
 
     # ------------------------------------------------------------------ state
     @property
     def state(self) -> VesselState:
-        return VesselState.from_array(self._W[0])
+        return VesselState.from_array(self._s)
 
     @state.setter
     def state(self, value: VesselState) -> None:
         a = value.to_array()
         if not np.all(np.isfinite(a)):
             raise InputError("state", value, "must be finite")
-        self._W[0] = a
+        self._s[:] = a
 
-    def get_state(self) -> np.ndarray:
-        """Time and the twelve states as one array (a copy): for FMU roll-back."""
-        return np.concatenate(([self.time], self._W[0]))
+    def get_state(self) -> VesselSnapshot:
+        """Everything that evolves (copies): for FMU roll-back."""
+        return VesselSnapshot(self.time, self._values.copy(), self._pos.copy(),
+                              self._vel.copy())
 
-    def set_state(self, saved: np.ndarray) -> None:
+    def set_state(self, saved: VesselSnapshot) -> None:
         """Restore what :meth:`get_state` returned."""
-        a = np.asarray(saved, dtype=float)
-        if a.shape != (N_STATE + 1,) or not np.all(np.isfinite(a)):
-            raise InputError("state", a, f"must be {N_STATE + 1} finite numbers from get_state")
-        self.time = float(a[0])
-        self._W[0] = a[1:]
-        self.evaluate()
+        if not isinstance(saved, VesselSnapshot) or saved.values.shape != self._values.shape \
+                or saved.positions.shape != self._pos.shape:
+            raise InputError("state", type(saved).__name__,
+                             f"must be a VesselSnapshot of a vessel with {self.n_fairleads} "
+                             "fairleads (from get_state)")
+        if not (math.isfinite(saved.time) and np.all(np.isfinite(saved.values))):
+            raise InputError("state", saved.state, "must be finite")
+        self.time = float(saved.time)
+        self._values[:] = saved.values
+        self._pos[:] = saved.positions
+        self._vel[:] = saved.velocities
 
     # ------------------------------------------------------------------ outputs
+    @property
+    def outputs(self) -> NamedView:
+        """The states and the loads record by name (``interface.STATES``, ``LOADS``), a
+        named read-only view updated in place by every step (``.array``: the numpy view)."""
+        return self._outputs
+
     @property
     def fairlead_positions(self) -> np.ndarray:
         return self._pos
@@ -555,55 +337,32 @@ class Vessel:
     def fairlead_velocities(self) -> np.ndarray:
         return self._vel
 
-    def outputs(self) -> dict[str, float]:
-        """The FMU's motion outputs: x, y (G, earth), z (heave of G), roll, pitch, yaw, u, v, r."""
-        s = self._W[0]
-        return {"x": float(s[IX]), "y": float(s[IY]), "z": float(s[IZ]),
-                "roll": float(s[IPHI]), "pitch": float(s[ITH]), "yaw": float(s[IPSI]),
-                "u": float(s[IU]), "v": float(s[IV]), "r": float(s[IR])}
-
-    @property
-    def state_vector(self) -> np.ndarray:
-        """The twelve states (``STATE_NAMES`` order) as a read-only view of the internal
-        buffer, updated in place by step, set_state and the state setter (for the FMU's
-        output path: no copy, no allocation)."""
-        view = self._W[0].view()
-        view.flags.writeable = False
-        return view
-
-    @property
-    def load_record(self) -> np.ndarray:
-        """The raw loads record behind :attr:`loads` as a read-only view (``N_LOADS``
-        values, updated in place): X, Y, N of each of ``LOAD_NAMES`` (body frame, about G),
-        then wave excitation and mooring heave F, roll K, pitch M at ``L_VERT`` and
-        ``L_VMOOR``, the ramp factor at ``L_RAMP``, mu at ``L_MU`` and beta* at ``L_BETA``."""
-        view = self._loads.view()
-        view.flags.writeable = False
-        return view
-
     @property
     def loads(self) -> dict[str, np.ndarray]:
         """Force breakdown (X, Y, N; body frame, about G) at the start of the last step."""
         ld = self._loads
-        out = {name: ld[3 * i:3 * i + 3].copy() for i, name in enumerate(LOAD_NAMES)}
-        out["total"] = sum(out[nm] for nm in LOAD_NAMES)
-        out["wave_excitation"] = ld[L_VERT:L_VERT + 3].copy()  # heave F, roll K, pitch M
-        out["mooring_vertical"] = ld[L_VMOOR:L_VMOOR + 3].copy()
+        out = {src: np.array([ld[getattr(LOAD, f"{ax}_{src}")] for ax in "XYN"])
+               for src in LOAD_SOURCES}
+        out["total"] = sum(out[src] for src in LOAD_SOURCES)
+        out["wave_excitation"] = np.array(  # heave F, roll K, pitch M
+            [ld[LOAD.wave_F_heave], ld[LOAD.wave_K_roll], ld[LOAD.wave_M_pitch]])
+        out["mooring_vertical"] = np.array(
+            [ld[LOAD.mooring_F_heave], ld[LOAD.mooring_K_roll], ld[LOAD.mooring_M_pitch]])
         return out
 
     @property
     def ramp(self) -> float:
-        return float(self._loads[L_RAMP])
+        return float(self._loads[LOAD.ramp])
 
     @property
     def relative_wave_heading(self) -> float:
         """mu (rad, 0 = following sea) at the start of the last step."""
-        return float(self._loads[L_MU])
+        return float(self._loads[LOAD.wave_heading])
 
     @property
     def relative_drift_angle(self) -> float:
         """beta* (rad) at the start of the last step."""
-        return float(self._loads[L_BETA])
+        return float(self._loads[LOAD.drift_angle])
 
     def describe(self) -> dict:
         """The resolved inputs (for logs): masses, added masses, wave, environment."""
@@ -616,3 +375,13 @@ class Vessel:
         if self.coefficients is not None:
             d["table_lambda_over_L"] = self.coefficients.lambda_over_L
         return d
+
+
+def _fairlead_array(fairleads) -> np.ndarray:
+    """(n, 3) body coordinates of the fairleads, checked."""
+    fl = np.zeros((0, 3)) if fairleads is None else np.array(fairleads, dtype=float)
+    if fl.ndim == 1 and fl.size == 0:
+        fl = fl.reshape(0, 3)
+    if fl.ndim != 2 or fl.shape[1] != 3 or not np.all(np.isfinite(fl)):
+        raise InputError("fairleads", fairleads, "must be finite (n, 3) body coordinates")
+    return np.ascontiguousarray(fl)

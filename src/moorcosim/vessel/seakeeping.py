@@ -1,8 +1,7 @@
 """Hydrodynamic tables for the vertical motions and the wave drift (thesis 2.6-2.7).
 
-Reads a table file of docs/tables-format.md (through ``moorcosim.hydro.tables.read_tables``
-when that module exists, else through the small reader below, which follows the same
-contract) and prepares, once per run, what the time step needs:
+Reads a table file of docs/tables-format.md (through ``moorcosim.hydro.tables.read_tables``)
+and prepares, once per run, what the time step needs:
 
 - the wave frequency is fixed for a regular wave, so added mass A, damping B (eq. 2.135) and,
   for every tabulated heading, the excitation E and the drift force and moment (eq. 2.130-2.132)
@@ -43,11 +42,11 @@ _REQUIRED = ("added_mass", "radiation_damping", "hydrostatic_stiffness", "excita
 
 
 def read_table_file(path: str | Path):
-    """The table dataset (xarray, complex variables merged), via the hydro reader if present."""
-    try:
-        from ..hydro.tables import read_tables  # type: ignore[import-not-found]
-    except ImportError:
-        read_tables = _read_tables
+    """The table dataset (xarray, complex variables merged) through
+    ``moorcosim.hydro.tables.read_tables``; a file that cannot be read is an InputError
+    naming ``table_file``."""
+    from ..hydro.tables import read_tables  # here: stepping a vessel needs no BEM solver
+
     try:
         return read_tables(path)
     except (OSError, ValueError) as exc:
@@ -55,20 +54,6 @@ def read_table_file(path: str | Path):
             raise
         raise InputError("table_file", str(path), f"cannot be read as a table file: {exc}"
                          ) from exc
-
-
-def _read_tables(path: str | Path):
-    import xarray as xr
-
-    with xr.open_dataset(path) as ds:
-        ds = ds.load()
-    if "complex" in ds.dims:
-        for name in list(ds.data_vars):
-            if "complex" in ds[name].dims:
-                da = ds[name]
-                ds[name] = da.sel(complex="re", drop=True) + 1j * da.sel(complex="im", drop=True)
-        ds = ds.drop_dims("complex", errors="ignore")
-    return ds
 
 
 @dataclass(frozen=True)

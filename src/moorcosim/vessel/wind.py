@@ -1,7 +1,9 @@
 """Wind forces by Fujiwara et al. (1998), thesis 2.5.2, eq. 2.117-2.124.
 
-Coefficients: ../shared/data/thesis-facts.toml [fujiwara1998] (the seed's Table 2.3 is
-OCR-garbled); regressors in the order of eq. 2.122-2.124 as listed there.
+Coefficients: Fujiwara, Ueno and Nimura (1998), as the thesis's Table 2.3 gives them where our
+copy of it is legible (its OCR duplicates columns 4 and 5 of several rows); the rest
+cross-checked against an independent public implementation of the paper (docs/vessel.md,
+3.2); regressors in the order of eq. 2.122-2.124.
 
 Apparent wind (eq. 2.117-2.118, re-derived in the project frame): the wind comes FROM the
 earth direction nu, so the air moves with -V_W (cos nu, sin nu). The "coming-from" vector of
@@ -37,7 +39,7 @@ FUJIWARA_1998 = {
     "n2": (0.117, 0.123, -0.323, 0.0041, -0.166, -0.0109, 0.174, 0.214, -1.060),
     "n3": (0.0230, 0.0385, -0.0339, 0.0023),
 }
-"""Fujiwara et al. (1998) regression coefficients (thesis-facts.toml [fujiwara1998]).
+"""Fujiwara et al. (1998) regression coefficients (thesis Table 2.3; see the module docstring).
 
 n3[1] = +0.0385 follows the independent implementation the facts file was checked against;
 the seed prints -0.0385 (unresolved; the term is about 1 % of N3 for ESSO OSAKA).

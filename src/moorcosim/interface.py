@@ -1,0 +1,261 @@
+"""Model interfaces declared once (docs/architecture.md, "One declaration per model").
+
+Every variable a model shows to the outside world is declared once, in the model's
+declaration file (``mooring/interface.toml``, ``vessel/interface.toml``, read by the
+``interface.py`` beside it), as a :class:`Variable`: its name, unit, description, role
+(parameter, input, output or state), type and start value, and whether the results file
+records it. Everything else is derived from that list:
+
+- the index constants of the kernels' flat arrays (:func:`layout`: a named tuple of offsets,
+  constant-folded by numba, so that ``out[OUT.tension_fairlead]`` costs what ``out[3]`` does);
+- the models' read-outs (:class:`NamedView`: named, read-only views of those arrays);
+- the FMU variables and the units of ``modelDescription.xml`` (``fmus/``);
+- the recorder's channels and the master's channel lists (``orchestrator/``).
+
+Nothing here knows about FMI: an FMU adapter turns a declaration into FMI variables.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from collections import namedtuple
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from enum import StrEnum
+from pathlib import Path
+
+import numpy as np
+
+
+class Role(StrEnum):
+    """What a variable is to the model."""
+
+    PARAMETER = "parameter"  # fixed before initialisation
+    INPUT = "input"  # set by the master before every step
+    OUTPUT = "output"  # computed by the model
+    STATE = "state"  # integrated by the model; also an output
+
+
+TYPES = ("Real", "Integer", "Boolean", "String")
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One variable of a model's interface.
+
+    ``name`` is the one name used everywhere: the model's read-outs, the kernel layout field,
+    the FMU variable and the results file's channel. A name with ``{k}`` is a per-fairlead
+    template (the vessel's fairleads; ``k`` counts from 1). ``unit`` is "" for a
+    dimensionless quantity. ``recorded``: the coupled run's results file keeps it.
+    """
+
+    name: str
+    unit: str
+    description: str
+    role: Role
+    type: str = "Real"
+    start: float | int | bool | str | None = None
+    recorded: bool = False
+
+    def __post_init__(self) -> None:
+        if self.type not in TYPES:
+            raise ValueError(f"{self.name}: type {self.type!r} must be one of {TYPES}")
+
+    @property
+    def per_fairlead(self) -> bool:
+        return "{k}" in self.name
+
+    def for_fairlead(self, k: int) -> Variable:
+        """Fairlead k's variable of a per-fairlead template."""
+        return Variable(self.name.format(k=k), self.unit, self.description.format(k=k),
+                        self.role, self.type, self.start, self.recorded)
+
+
+def expand(variables: Iterable[Variable], n: int) -> list[Variable]:
+    """The variables with each run of consecutive per-fairlead templates expanded for
+    fairleads 1..n, fairlead by fairlead (``fairlead1_Fx``, ``fairlead1_Fy``, ...,
+    ``fairlead2_Fx``, ...)."""
+    out: list[Variable] = []
+    run: list[Variable] = []
+    for v in [*variables, None]:
+        if v is not None and v.per_fairlead:
+            run.append(v)
+            continue
+        out.extend(t.for_fairlead(k) for k in range(1, n + 1) for t in run)
+        run = []
+        if v is not None:
+            out.append(v)
+    return out
+
+
+_KEYS = {"name", "unit", "description", "type", "start", "recorded"}
+_DEFAULT_START = {Role.PARAMETER: None, Role.INPUT: 0.0, Role.OUTPUT: None, Role.STATE: 0.0}
+
+
+@dataclass(frozen=True)
+class ModelInterface:
+    """The declared variables of one model, in groups, each in declaration order."""
+
+    name: str
+    description: str
+    groups: dict[str, tuple[Variable, ...]]
+
+    def __post_init__(self) -> None:
+        names = [v.name for v in self.variables]
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise ValueError(f"{self.name}: variables declared twice: {dup}")
+
+    @property
+    def variables(self) -> tuple[Variable, ...]:
+        return tuple(v for group in self.groups.values() for v in group)
+
+    def __iter__(self) -> Iterator[Variable]:
+        return iter(self.variables)
+
+    def __getitem__(self, name: str) -> Variable:
+        for v in self.variables:
+            if v.name == name:
+                return v
+        raise KeyError(f"{self.name} has no variable {name!r}")
+
+    def select(self, *roles: Role, type: str | None = None) -> tuple[Variable, ...]:
+        """The variables of these roles (and of this type), in declaration order."""
+        return tuple(v for v in self.variables
+                     if v.role in roles and (type is None or v.type == type))
+
+    @property
+    def parameters(self) -> tuple[Variable, ...]:
+        return self.select(Role.PARAMETER)
+
+    @property
+    def inputs(self) -> tuple[Variable, ...]:
+        return self.select(Role.INPUT)
+
+    @property
+    def outputs(self) -> tuple[Variable, ...]:
+        """Outputs and states (a state is an output of the model too)."""
+        return self.select(Role.STATE, Role.OUTPUT)
+
+    @property
+    def recorded(self) -> tuple[Variable, ...]:
+        """What a coupled run records, in declaration order."""
+        return tuple(v for v in self.outputs if v.recorded)
+
+    def with_group(self, name: str, variables: Iterable[Variable], after: str
+                   ) -> ModelInterface:
+        """The interface with a group of derived variables inserted after group ``after``."""
+        groups = {}
+        for key, group in self.groups.items():
+            groups[key] = group
+            if key == after:
+                groups[name] = tuple(variables)
+        return ModelInterface(self.name, self.description, groups)
+
+
+def read_declaration(path: Path) -> ModelInterface:
+    """A model's declaration file (``<model>/interface.toml``, docs/architecture.md 2): its
+    name, description and groups of variables, each group with a role."""
+    data = tomllib.loads(Path(path).read_text())
+    groups = {}
+    for key, group in data["groups"].items():
+        role = Role(group["role"])
+        rows = []
+        for i, row in enumerate(group["variables"]):
+            where = f"{Path(path).name}: groups.{key}.variables[{i}]"
+            unknown = set(row) - _KEYS
+            if unknown or "name" not in row or "description" not in row:
+                raise ValueError(f"{where}: needs name and description; allowed keys "
+                                 f"{sorted(_KEYS)}, got {sorted(row)}")
+            start = row.get("start", _DEFAULT_START[role])
+            if role is Role.PARAMETER and start is None:
+                raise ValueError(f"{where} ({row['name']}): a parameter needs a start value")
+            rows.append(Variable(row["name"], row.get("unit", ""), row["description"], role,
+                                 row.get("type", "Real"), start, row.get("recorded", False)))
+        groups[key] = tuple(rows)
+    return ModelInterface(data["name"], data["description"], groups)
+
+
+def layout(typename: str, fields: Iterable[str | tuple[str, int]]):
+    """Index constants of a flat array: a named tuple whose fields are the offsets.
+
+    Each entry is a name (one element) or ``(name, size)`` (a block of ``size`` elements,
+    with a field ``<name>_end`` for its stop). The last field, ``size``, is the length of the
+    array. Offsets follow the order of ``fields``: a field is named once and numbered by
+    position. numba folds a global named tuple into constants.
+    """
+    names: list[str] = []
+    offsets: list[int] = []
+    at = 0
+    for f in fields:
+        name, n = (f, 1) if isinstance(f, str) else f
+        names.append(name)
+        offsets.append(at)
+        at += n
+        if not isinstance(f, str):
+            names.append(f"{name}_end")
+            offsets.append(at)
+    if "size" in names:
+        raise ValueError(f"{typename}: 'size' is the layout's length, not a field name")
+    return namedtuple(typename, [*names, "size"])(*offsets, at)
+
+
+class NamedView:
+    """A named, read-only view of a model's flat array (it follows the model's updates).
+
+    ``view["tension_fairlead"]`` or ``view.tension_fairlead`` reads one value (a float);
+    ``view.array`` is the read-only numpy view itself (no copy), ``view.names`` the names in
+    array order, ``dict(view)`` a snapshot.
+    """
+
+    __slots__ = ("_array", "_index")
+
+    def __init__(self, array: np.ndarray, index) -> None:
+        names = [n for n in index._fields if n != "size" and not n.endswith("_end")]
+        if array.shape != (index.size,):
+            raise ValueError(f"array of shape {array.shape} for a layout of {index.size}")
+        view = array.view()
+        view.flags.writeable = False
+        object.__setattr__(self, "_array", view)
+        object.__setattr__(self, "_index", {n: getattr(index, n) for n in names})
+
+    @property
+    def array(self) -> np.ndarray:
+        return self._array
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(self._index)
+
+    def index(self, name: str) -> int:
+        try:
+            return self._index[name]
+        except KeyError:
+            raise KeyError(f"no output {name!r}; the outputs are {', '.join(self._index)}"
+                           ) from None
+
+    def __getitem__(self, name: str) -> float:
+        return float(self._array[self.index(name)])
+
+    def __getattr__(self, name: str) -> float:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        try:
+            return self[name]
+        except KeyError as exc:
+            raise AttributeError(str(exc)) from None
+
+    def __setattr__(self, name, value):
+        raise AttributeError("a NamedView is read-only")
+
+    def keys(self) -> tuple[str, ...]:
+        return self.names
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._index)
+
+    def __len__(self) -> int:
+        return len(self._index)
+
+    def __repr__(self) -> str:
+        return "NamedView(" + ", ".join(f"{n}={self[n]:.6g}" for n in self._index) + ")"

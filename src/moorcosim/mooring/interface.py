@@ -1,0 +1,26 @@
+"""The mooring line's interface, declared once in ``interface.toml`` beside this file
+(docs/architecture.md, section 2).
+
+Parameters are the keyword arguments of ``MooringLine`` (plus ``line_file``, the line
+definition itself); inputs are the fairlead's position and velocity; outputs are what
+``MooringLine.outputs`` reads out of the kernel's ``out`` array (``OUT`` is its layout, in the
+order of the declaration) and ``node_positions``, the line's shape. The line FMU's
+variables, the units of its ``modelDescription.xml`` and the recorded channels of a coupled
+run come from this declaration. Frames and signs: docs/conventions.md.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..interface import layout, read_declaration
+
+LINE = read_declaration(Path(__file__).with_suffix(".toml"))
+"""Every variable of the line, in declaration order."""
+PARAMETERS = LINE.groups["parameters"]
+INPUTS = LINE.groups["inputs"]
+OUTPUTS = LINE.groups["outputs"]
+(SHAPE,) = LINE.groups["shape"]
+
+OUT = layout("LineOut", [v.name for v in OUTPUTS])
+"""Offsets of the kernel's ``out`` array (``OUT.Fx`` ... ``OUT.anchor_moving``, ``OUT.size``)."""

@@ -1,0 +1,188 @@
+"""The layers and the declarations (docs/architecture.md): what may import what, and the
+model interfaces declared once and obeyed by the code that implements them."""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+import inspect
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from moorcosim.interface import Role
+from moorcosim.mooring import LINE, MooringLine
+from moorcosim.mooring.interface import OUT, OUTPUTS, PARAMETERS
+from moorcosim.vessel import Environment, Vessel, VesselState
+from moorcosim.vessel.interface import ENVIRONMENT, LOADS, OPTIONS, STATES
+
+ROOT = Path(__file__).resolve().parents[1]
+LAYERS = {"moorcosim": ROOT / "src" / "moorcosim", "moorcosim_fmus": ROOT / "fmus",
+          "moorcosim_orchestrator": ROOT / "orchestrator"}
+
+
+def _imports(path: Path) -> set[str]:
+    """Every module a file imports (absolute names; relative ones resolved), anywhere in the
+    file, and every string literal handed to importlib.import_module or __import__."""
+    tree = ast.parse(path.read_text())
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level == 0:
+                out.add(node.module or "")
+        elif (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute | ast.Name)
+              and getattr(node.func, "attr", getattr(node.func, "id", "")) in
+              ("import_module", "__import__")):
+            out.update(a.value for a in node.args if isinstance(a, ast.Constant)
+                       and isinstance(a.value, str))
+    return out
+
+
+def _files(layer: str) -> list[Path]:
+    return sorted(LAYERS[layer].rglob("*.py"))
+
+
+def test_the_physics_package_imports_neither_the_fmus_nor_the_orchestrator():
+    bad = {}
+    for f in _files("moorcosim"):
+        names = {m for m in _imports(f)
+                 if m.split(".")[0] in ("moorcosim_fmus", "moorcosim_orchestrator")}
+        text_hits = [w for w in ("moorcosim_fmus", "moorcosim_orchestrator") if w in f.read_text()]
+        if names or text_hits:
+            bad[str(f.relative_to(ROOT))] = sorted(names) or text_hits
+    assert bad == {}
+
+
+def test_the_fmu_adapters_do_not_import_the_orchestrator():
+    for f in _files("moorcosim_fmus"):
+        assert not {m for m in _imports(f) if m.startswith("moorcosim_orchestrator")}, f
+
+
+def test_no_kernel_module_is_imported_outside_its_model_package():
+    """Adapters, orchestrator, and the other physics packages reach a model through its
+    class and its declaration, never through its kernel arrays."""
+    for layer in LAYERS:
+        for f in _files(layer):
+            rel = f.relative_to(LAYERS[layer]).as_posix()
+            for m in _imports(f):
+                for model in ("mooring", "vessel"):
+                    if m == f"moorcosim.{model}.kernels":
+                        assert layer == "moorcosim" and rel.startswith(f"{model}/"), (f, m)
+
+
+def test_the_sub_packages_import_no_sibling_kernels_by_relative_import():
+    for f in _files("moorcosim"):
+        rel = f.relative_to(LAYERS["moorcosim"])
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level >= 2 and node.module:
+                assert not node.module.endswith("kernels"), (rel, node.module)
+
+
+# ------------------------------------------------------------- declarations and their users
+def _keywords(fn) -> dict[str, object]:
+    return {p.name: p.default for p in inspect.signature(fn).parameters.values()
+            if p.kind is p.KEYWORD_ONLY}
+
+
+def test_line_parameters_are_the_keywords_of_the_model():
+    declared = {v.name: v.start for v in PARAMETERS if v.name != "line_file"}
+    assert {**declared, "start_time": 0.0} == _keywords(MooringLine.__init__)
+
+
+def test_vessel_declarations_are_the_model_objects():
+    env = {f.name: f.default for f in dataclasses.fields(Environment)}
+    assert env == {v.name: v.start for v in ENVIRONMENT}
+    assert [f.name for f in dataclasses.fields(VesselState)] == [s.name for s in STATES]
+    assert _keywords(Vessel.__init__) == {v.name: v.start for v in OPTIONS}
+
+
+def test_the_models_read_outs_are_named_by_the_declarations():
+    line = MooringLine(_line())
+    assert line.outputs.names == tuple(v.name for v in OUTPUTS)
+    assert OUT.size == len(OUTPUTS)
+    vessel = Vessel(_vessel_file())
+    assert vessel.outputs.names == (*(s.name for s in STATES), *(v.name for v in LOADS))
+    for view in (line.outputs, vessel.outputs):
+        assert not view.array.flags.writeable
+        assert dict(view) == {n: view[n] for n in view.names}
+    assert line.outputs["tension_fairlead"] == line.tension_fairlead
+    with pytest.raises(KeyError, match="no output 'tension'"):
+        line.outputs["tension"]
+
+
+def test_every_line_variable_has_a_role_and_a_unit_where_it_has_one():
+    roles = {v.role for v in LINE}
+    assert roles == {Role.PARAMETER, Role.INPUT, Role.OUTPUT}
+    assert {v.name: v.unit for v in LINE if v.name in ("Fx", "fairlead_vz", "dt_internal")} \
+        == {"Fx": "N", "fairlead_vz": "m/s", "dt_internal": "s"}
+
+
+def _line():
+    from moorcosim.mooring import load_line
+    from moorcosim.shipped import shipped_file
+
+    return load_line(shipped_file("lines", "table41_single.toml"))
+
+
+def _vessel_file():
+    from moorcosim.vessel import default_vessel_path
+
+    return default_vessel_path()
+
+
+# ------------------------------------------------------------------------ numba's cache
+_PROBE = """
+import json, sys
+from moorcosim.mooring import MooringLine, load_line
+from moorcosim.mooring import kernels as K
+from moorcosim.shipped import shipped_file
+MooringLine(load_line(shipped_file("lines", "table41_single.toml")))
+print(json.dumps({"hits": sum(K.outputs.stats.cache_hits.values()),
+                  "misses": sum(K.outputs.stats.cache_misses.values())}))
+"""
+
+
+def _probe(cache: Path) -> dict:
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache)}
+    out = subprocess.run([sys.executable, "-c", _PROBE], env=env, capture_output=True,
+                         text=True, check=True).stdout
+    return json.loads(out.splitlines()[-1])
+
+
+def test_a_changed_dependency_invalidates_the_kernels_cache(tmp_path):
+    """numba keys its cache by a kernel's own file; moorcosim.jit.guard_cache recompiles the
+    kernels when a file they depend on (a declaration, say) has changed."""
+    assert _probe(tmp_path)["misses"] == 1  # first run: compiled and cached
+    assert _probe(tmp_path) == {"hits": 1, "misses": 0}  # loaded from the cache
+    markers = list(tmp_path.rglob("moorcosim.mooring.kernels.dependencies"))
+    assert len(markers) == 1
+    markers[0].write_text("a dependency that has changed since")
+    assert _probe(tmp_path) == {"hits": 0, "misses": 1}  # compiled afresh
+    assert _probe(tmp_path) == {"hits": 1, "misses": 0}
+
+
+def test_a_bad_declaration_row_is_refused_naming_the_row(tmp_path):
+    from moorcosim.interface import read_declaration
+
+    p = tmp_path / "interface.toml"
+    p.write_text('name = "M"\ndescription = "d"\n[groups.outputs]\nrole = "output"\n'
+                 'variables = [{name = "a", description = "x"}, {name = "b", units = "N", '
+                 'description = "y"}]\n')
+    with pytest.raises(ValueError, match=r"groups\.outputs\.variables\[1\].*units"):
+        read_declaration(p)
+    p.write_text('name = "M"\ndescription = "d"\n[groups.p]\nrole = "parameter"\n'
+                 'variables = [{name = "a", description = "x"}]\n')
+    with pytest.raises(ValueError, match="a parameter needs a start value"):
+        read_declaration(p)
+
+
+def test_every_load_source_has_its_three_components():
+    from moorcosim.vessel.interface import LOAD, LOAD_SOURCES
+
+    assert {f"{ax}_{src}" for src in LOAD_SOURCES for ax in "XYN"} <= set(LOAD._fields)
