@@ -27,9 +27,8 @@ import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
+from moorcosim.interface import SI_UNITS
 from moorcosim.provenance import describe, file_hash
-
-from .moorcosim_slave import BUNDLE_FILE
 
 HERE = Path(__file__).resolve().parent
 ADAPTERS = {"MooringLine": "mooring_line.py", "Vessel": "vessel.py"}
@@ -37,18 +36,8 @@ ADAPTERS = {"MooringLine": "mooring_line.py", "Vessel": "vessel.py"}
 SLAVE_BASE = "moorcosim_slave.py"
 """What the adapters share (their base class), bundled beside each adapter."""
 
-# unit -> SI base-unit exponents (FMI 2.0 BaseUnit attributes)
-BASE_UNITS = {
-    "m": {"m": "1"},
-    "m/s": {"m": "1", "s": "-1"},
-    "m/s2": {"m": "1", "s": "-2"},
-    "s": {"s": "1"},
-    "rad": {"rad": "1"},
-    "rad/s": {"rad": "1", "s": "-1"},
-    "N": {"kg": "1", "m": "1", "s": "-2"},
-    "N.m": {"kg": "1", "m": "2", "s": "-2"},
-    "kg": {"kg": "1"},
-}
+BASE_UNITS = SI_UNITS
+"""unit -> SI base-unit exponents (FMI 2.0 BaseUnit attributes): those a declaration may use."""
 
 
 def _load_adapter_module(path: Path):
@@ -169,6 +158,8 @@ def build_fmu(model: str, out_dir: Path, runtime: str = "moorcosim") -> Path:
         raise ValueError(f"runtime = {runtime!r}: must be one of {', '.join(RUNTIMES)}")
     import pythonfmu
     from pythonfmu.builder import FmuBuilder
+
+    from .moorcosim_slave import BUNDLE_FILE
 
     binaries = Path(pythonfmu.__file__).parent / "resources" / "binaries"
     if not any(binaries.rglob("*.so")) and not any(binaries.rglob("*.dll")):

@@ -57,11 +57,15 @@ VARIABLES = _expand(VESSEL)
 UNITS = units(VARIABLES)
 """Variable name -> unit, for the build step."""
 INPUTS = _expand(FAIRLEAD_INPUTS)
-OUTPUTS = [*STATES, *LOADS, *_expand(FAIRLEAD_OUTPUTS)]
-"""Every output, in the order of the output buffer (and of the value references): the
-model's outputs (``Vessel.outputs``: states, then loads), then per fairlead x, y, z, vx, vy,
-vz."""
+OUTPUTS = [v for v in VARIABLES if v.role in (Role.STATE, Role.OUTPUT)]
+"""Every output, in the order of the output buffer and of the value references: the model's
+outputs (``Vessel.outputs``: the states, then the loads record), then per fairlead its
+kinematics (``FAIRLEAD_OUTPUTS``: positions x, y, z, then velocities)."""
 O_FAIRLEADS = len(STATES) + len(LOADS)
+N_KINEMATICS = len(FAIRLEAD_OUTPUTS)
+if [v.name for v in OUTPUTS[:O_FAIRLEADS]] != [v.name for v in (*STATES, *LOADS)]:
+    raise ImportError("the vessel's declared outputs must be its states, then its loads "
+                      "record, then the per-fairlead kinematics (vessel/interface.toml)")
 _ENV_REALS = [v.name for v in ENVIRONMENT if v.type == "Real"]
 _REAL_PARAMETERS = [*_ENV_REALS, *(v.name for v in _expand(FAIRLEAD_PARAMETERS)),
                     *(v.name for v in INITIAL)]
@@ -83,7 +87,7 @@ class Vessel(MoorcosimSlave):
         self._inputs = self._F.reshape(-1)  # view: the inputs in variable order
         self._Fused = self._F[:0]
         self._set_outputs(np.zeros(len(OUTPUTS)))  # every output (see OUTPUTS)
-        self._out_fairleads = self._out[O_FAIRLEADS:].reshape(MAX_FAIRLEADS, 6)
+        self._out_fairleads = self._out[O_FAIRLEADS:].reshape(MAX_FAIRLEADS, N_KINEMATICS)
         self._input_vrs = []
         self._out_index = {}  # value reference -> index into the output buffer
         out_at = {v.name: i for i, v in enumerate(OUTPUTS)}
@@ -157,14 +161,15 @@ class Vessel(MoorcosimSlave):
         p = self._par
         vd = load_vessel(p["vessel_file"].strip()
                          or default_vessel_path(bundled_package(self.resources)))
-        fairleads = [vd.fairlead_from_hull(*(p[f"fairlead{k}_{ax}"] for ax in ("xb", "yb", "zb")))
+        fairleads = [vd.fairlead_from_hull(*(p[t.for_fairlead(k).name]
+                                             for t in FAIRLEAD_PARAMETERS))
                      for k in range(1, n + 1)]
         env = Environment(**{v.name: p[v.name] for v in ENVIRONMENT})
         state = VesselState(**{s.name: p[f"initial_{s.name}"] for s in STATES})
         vessel = VesselModel(vd, p["table_file"], env,
                              fairleads=np.array(fairleads, dtype=float).reshape(n, 3),
-                             initial_state=state, **{v.name: p[v.name] for v in OPTIONS})
-        vessel.time = self._start_time
+                             initial_state=state, start_time=self._start_time,
+                             **{v.name: p[v.name] for v in OPTIONS})
         # compile the step now, not in the first (timed) doStep: one step, then roll back
         saved = vessel.get_state()
         try:

@@ -10,6 +10,7 @@ fmpy's low-level functions. FMU log messages go to the run log; a non-OK status 
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import hashlib
 import json
@@ -27,12 +28,18 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from moorcosim.errors import InputError, MoorcosimError
-from moorcosim.interface import ModelInterface
+from moorcosim.interface import ModelInterface, expand
 from moorcosim.mooring import LINE
 from moorcosim.mooring.interface import INPUTS as LINE_INPUTS
 from moorcosim.provenance import file_hash, source_hash
 from moorcosim.vessel import VESSEL
-from moorcosim.vessel.interface import ENVIRONMENT, STATES
+from moorcosim.vessel.interface import (
+    ENVIRONMENT,
+    FAIRLEAD_INPUTS,
+    FAIRLEAD_OUTPUTS,
+    FAIRLEAD_PARAMETERS,
+    STATES,
+)
 
 from . import fmi_logging
 from .fmi_logging import STATUS
@@ -216,6 +223,17 @@ class FmuInstance:
             self.fmu.freeInstance()
             fmi_logging.unregister(self.route)
 
+    @contextlib.contextmanager
+    def released_on_error(self):
+        """Free the instance if the block fails (e.g. its initialisation): the caller never
+        got a unit to close. The block's own exception is the one that propagates."""
+        try:
+            yield self
+        except BaseException:
+            with contextlib.suppress(Exception):
+                self.close()
+            raise
+
 
 class ChannelReader:
     """Reads a list of declared output channels of one FMU instance into a row: one
@@ -251,7 +269,12 @@ class FmuLine:
     def __init__(self, loaded: LoadedFmu, setup: LineSetup, fairlead: np.ndarray,
                  log: logging.Logger | None = None, start_time: float = 0.0) -> None:
         self.name = setup.name
-        self.inst = inst = FmuInstance(loaded, setup.name, log)
+        self.inst = FmuInstance(loaded, setup.name, log)
+        with self.inst.released_on_error():
+            self._start(setup, fairlead, start_time)
+
+    def _start(self, setup: LineSetup, fairlead: np.ndarray, start_time: float) -> None:
+        inst = self.inst
         options = setup.options()
         inst.initialize(
             reals={**{n: v for n, v in options.items() if LINE[n].type == "Real"},
@@ -306,9 +329,12 @@ class FmuLine:
 
 
 def fairlead_capacity(loaded: LoadedFmu) -> int:
-    """How many fairleads a Vessel.fmu has variables for (its ``fairlead<k>_Fx`` inputs)."""
-    return sum(1 for v in loaded.md.modelVariables
-               if v.causality == "input" and re.fullmatch(r"fairlead\d+_Fx", v.name))
+    """How many fairleads a Vessel.fmu has variables for (its fairlead force inputs)."""
+    inputs = {v.name for v in loaded.md.modelVariables if v.causality == "input"}
+    k = 0
+    while all(t.for_fairlead(k + 1).name in inputs for t in FAIRLEAD_INPUTS):
+        k += 1
+    return k
 
 
 def check_fairleads(loaded: LoadedFmu, n_lines: int) -> None:
@@ -333,25 +359,32 @@ class FmuVessel:
         hull = setup.fairleads_hull
         self.n_fairleads = n = len(hull)
         check_fairleads(loaded, n)
-        self.inst = inst = FmuInstance(loaded, "vessel", log)
+        self.inst = FmuInstance(loaded, "vessel", log)
+        with self.inst.released_on_error():
+            self._start(setup, start_time)
+
+    def _start(self, setup: VesselSetup, start_time: float) -> None:
+        inst = self.inst
+        n = self.n_fairleads
+        hull = setup.fairleads_hull
         env = setup.environment
         reals = {v.name: getattr(env, v.name) for v in ENVIRONMENT if v.type == "Real"}
         reals.update({f"initial_{s.name}": getattr(setup.initial_state, s.name)
                       for s in STATES})
-        for k in range(n):
-            for j, ax in enumerate(("xb", "yb", "zb")):
-                reals[f"fairlead{k + 1}_{ax}"] = hull[k, j]
+        for k in range(n):  # the templates' order is that of the hull coordinates x, y, z
+            for template, value in zip(FAIRLEAD_PARAMETERS, hull[k], strict=True):
+                reals[template.for_fairlead(k + 1).name] = value
         booleans = {v.name: getattr(env, v.name) for v in ENVIRONMENT if v.type == "Boolean"}
         inst.initialize(reals=reals, integers={"n_fairleads": n},
                         booleans={**booleans, "mooring_3d": setup.mooring_3d},
                         strings={"vessel_file": setup.file, "table_file": setup.table_file},
                         start_time=start_time)
         self._in_vr, self._in, _ = inst.real_buffer(  # _in: rebound by bind
-            [f"fairlead{k + 1}_F{c}" for k in range(n) for c in "xyz"])
-        # positions first, then velocities: Gauss-Seidel reads only the positions per step
+            [v.name for v in expand(FAIRLEAD_INPUTS, n)])
+        # positions x, y, z of every fairlead first, then the velocities: Gauss-Seidel reads
+        # only the positions per step
         self._out_vr, self._out, out_np = inst.real_buffer(
-            [f"fairlead{k + 1}_{q}" for q in ("x", "y", "z") for k in range(n)]
-            + [f"fairlead{k + 1}_{q}" for q in ("vx", "vy", "vz") for k in range(n)])
+            [t.for_fairlead(k).name for t in FAIRLEAD_OUTPUTS for k in range(1, n + 1)])
         self._pos, self._vel = out_np[:3 * n].reshape(3, n).T, out_np[3 * n:].reshape(3, n).T
         self._channels = ChannelReader(inst, VESSEL, (*MOTIONS, *LOADS))
         self._row = np.zeros(len(MOTIONS) + len(LOADS))

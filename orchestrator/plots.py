@@ -13,6 +13,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from moorcosim.vessel.interface import LOAD_SOURCES
+
 from .recorder import TIMESERIES
 
 
@@ -84,7 +86,7 @@ def plot_results(folder: str | Path) -> list[Path]:
     fig, axes = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
     for ax, comp, unit, scale in zip(axes, "XYN", ("kN", "kN", "MN m"), (1e3, 1e3, 1e6),
                                      strict=True):
-        for src in ("mooring", "hull", "wind", "drift"):
+        for src in sorted(LOAD_SOURCES, key=lambda s: s != "mooring"):  # mooring first
             ax.plot(t, ds[f"{comp}_{src}"] / scale, lw=0.8, label=src)
         ax.set_ylabel(f"{comp} ({unit})")
         ax.grid(alpha=0.3)

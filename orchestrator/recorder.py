@@ -161,8 +161,9 @@ class Recorder:
                 "max_anchor_tension": float(self.lines[:n, i, ai].max()) if n else 0.0,
                 "after_ramp": stats(tens[after]),
             }
-        x = self.motions[:n, 0] - (self.motions[0, 0] if n else 0.0)
-        y = self.motions[:n, 1] - (self.motions[0, 1] if n else 0.0)
+        ix, iy = MOTIONS.index("x"), MOTIONS.index("y")
+        x = self.motions[:n, ix] - (self.motions[0, ix] if n else 0.0)
+        y = self.motions[:n, iy] - (self.motions[0, iy] if n else 0.0)
         offset = np.hypot(x, y)
         motions = {name: stats(self.motions[:n, j]) for j, name in enumerate(MOTIONS)}
         motions_after = {name: stats(self.motions[:n, j][after])

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import copy
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -66,12 +66,9 @@ def prepare(case: Case) -> tuple[VesselSetup, list[LineSetup]]:
     body = np.array([vd.fairlead_from_hull(*p) for p in hull], dtype=float)
     vessel = VesselSetup(
         definition=vd, file=case.vessel.file, table_file=case.vessel.table_file,
-        environment=Environment(
-            wave_height=env.wave_height, wave_lambda_over_L=env.wave_lambda_over_L,
-            wave_period=env.wave_period, wave_dir=env.wave_dir, wind_speed=env.wind_speed,
-            wind_dir=env.wind_dir, current_speed=env.current_speed,
-            current_dir=env.current_dir, ramp_time=env.ramp_time,
-            ramp_directions=env.ramp_directions),
+        # the case's [environment] by field name (what the case schema has; Environment's
+        # other fields keep their defaults)
+        environment=Environment(**{f.name: getattr(env, f.name) for f in fields(env)}),
         fairleads_hull=hull, fairleads_body=body,
         initial_state=VesselState(x=case.vessel.x, y=case.vessel.y, yaw=case.vessel.heading),
         mooring_3d=case.vessel.mooring_3d)

@@ -1,6 +1,6 @@
 """Write the thesis's case files into cases/ (run from the repository root; the files are data,
-committed; rerun after changing this script). Sources: ../shared/data/thesis-facts.toml and the
-thesis sections named in each file; docs/cases.md explains every choice.
+committed; rerun after changing this script). Sources: the thesis sections and tables named in
+each file; docs/cases.md explains every choice and the case numbering.
 
     .venv/bin/python scripts/make_cases.py
 """
@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[1] / "cases"
 KEEL = -22.05  # bellmouth at the keel: draught below the waterline (thesis 3.5.2)
 
 CH3_CONFIGS = {
-    # name: [(fairlead x from midship, y), line bearing deg], thesis Table 3.2, thesis-facts
+    # name: [(fairlead x from midship, y), line bearing deg], thesis Table 3.2
     "SL": [((160.0, 0.0), 0.0)],
     "DL": [((160.0, -11.0), -30.0), ((160.0, 11.0), 30.0)],
     "SP": [((160.0, 0.0), b) for b in (30.0, 90.0, 150.0, 210.0, 270.0, 330.0)],
@@ -78,7 +78,7 @@ def chapter3() -> dict[str, str]:
                       "fairlead": [x, y, KEEL], "bearing_deg": b}
                      for i, ((x, y), b) in enumerate(layout)]
             files[f"chapter3/{name}.toml"] = case_text(
-                name, desc, "thesis 3.5, Tables 3.2-3.6; numbering: thesis-facts.toml", env,
+                name, desc, "thesis 3.5, Tables 3.2-3.6; numbering: docs/cases.md", env,
                 thesis_sim(), lines)
     return files
 

@@ -25,17 +25,34 @@ LAYERS = {"moorcosim": ROOT / "src" / "moorcosim", "moorcosim_fmus": ROOT / "fmu
           "moorcosim_orchestrator": ROOT / "orchestrator"}
 
 
-def _imports(path: Path) -> set[str]:
-    """Every module a file imports (absolute names; relative ones resolved), anywhere in the
-    file, and every string literal handed to importlib.import_module or __import__."""
+def _module_name(path: Path) -> str:
+    """The dotted name of a file of one of the three packages."""
+    for top, folder in LAYERS.items():
+        if folder in path.parents:
+            parts = path.relative_to(folder).with_suffix("").parts
+            return ".".join((top, *(parts[:-1] if parts[-1] == "__init__" else parts)))
+    return path.stem  # a file outside the packages (a test fed its own source)
+
+
+def _imports(path: Path, module: str | None = None) -> set[str]:
+    """Every name a file imports, anywhere in the file: ``import a.b`` gives a.b, ``from a
+    import b`` gives a and a.b (b may be a module), relative imports resolved against the
+    file's package; and every string literal handed to importlib.import_module or
+    __import__."""
     tree = ast.parse(path.read_text())
+    module = module or _module_name(path)
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
     out = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             out.update(a.name for a in node.names)
         elif isinstance(node, ast.ImportFrom):
-            if node.level == 0:
-                out.add(node.module or "")
+            base = node.module or ""
+            if node.level:
+                up = package.split(".")[:len(package.split(".")) - node.level + 1]
+                base = ".".join([*up, *([base] if base else [])])
+            out.add(base)
+            out.update(f"{base}.{a.name}" for a in node.names)
         elif (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute | ast.Name)
               and getattr(node.func, "attr", getattr(node.func, "id", "")) in
               ("import_module", "__import__")):
@@ -76,12 +93,18 @@ def test_no_kernel_module_is_imported_outside_its_model_package():
                         assert layer == "moorcosim" and rel.startswith(f"{model}/"), (f, m)
 
 
-def test_the_sub_packages_import_no_sibling_kernels_by_relative_import():
-    for f in _files("moorcosim"):
-        rel = f.relative_to(LAYERS["moorcosim"])
-        for node in ast.walk(ast.parse(f.read_text())):
-            if isinstance(node, ast.ImportFrom) and node.level >= 2 and node.module:
-                assert not node.module.endswith("kernels"), (rel, node.module)
+def test_the_import_reader_sees_every_form_of_a_kernel_import(tmp_path):
+    """The rules above are only as good as the reader: the forms a kernel import takes."""
+    forms = {"from moorcosim.mooring import kernels as K": "moorcosim.mooring.kernels",
+             "from moorcosim.mooring.kernels import OUT_FX": "moorcosim.mooring.kernels",
+             "import moorcosim.vessel.kernels": "moorcosim.vessel.kernels",
+             "from ..mooring import kernels": "moorcosim.mooring.kernels",
+             "from . import kernels": "moorcosim.vessel.kernels",
+             "importlib.import_module('moorcosim_orchestrator.run')": "moorcosim_orchestrator.run"}
+    f = tmp_path / "probe.py"
+    for text, name in forms.items():
+        f.write_text(text + "\n")
+        assert name in _imports(f, module="moorcosim.vessel.probe"), text
 
 
 # ------------------------------------------------------------- declarations and their users
@@ -99,7 +122,7 @@ def test_vessel_declarations_are_the_model_objects():
     env = {f.name: f.default for f in dataclasses.fields(Environment)}
     assert env == {v.name: v.start for v in ENVIRONMENT}
     assert [f.name for f in dataclasses.fields(VesselState)] == [s.name for s in STATES]
-    assert _keywords(Vessel.__init__) == {v.name: v.start for v in OPTIONS}
+    assert _keywords(Vessel.__init__) == {**{v.name: v.start for v in OPTIONS}, "start_time": 0.0}
 
 
 def test_the_models_read_outs_are_named_by_the_declarations():

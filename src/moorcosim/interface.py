@@ -38,6 +38,20 @@ class Role(StrEnum):
 
 TYPES = ("Real", "Integer", "Boolean", "String")
 
+SI_UNITS = {
+    "m": {"m": "1"},
+    "m/s": {"m": "1", "s": "-1"},
+    "m/s2": {"m": "1", "s": "-2"},
+    "s": {"s": "1"},
+    "rad": {"rad": "1"},
+    "rad/s": {"rad": "1", "s": "-1"},
+    "N": {"kg": "1", "m": "1", "s": "-2"},
+    "N.m": {"kg": "1", "m": "2", "s": "-2"},
+    "kg": {"kg": "1"},
+}
+"""The units a declaration may use, with their SI base-unit exponents (the FMU build writes
+them as FMI 2.0 ``BaseUnit`` attributes); "" is dimensionless. A new unit goes here."""
+
 
 @dataclass(frozen=True)
 class Variable:
@@ -60,6 +74,12 @@ class Variable:
     def __post_init__(self) -> None:
         if self.type not in TYPES:
             raise ValueError(f"{self.name}: type {self.type!r} must be one of {TYPES}")
+        if self.unit and self.unit not in SI_UNITS:
+            raise ValueError(f"{self.name}: unit {self.unit!r} must be one of "
+                             f"{sorted(SI_UNITS)} (or add it to moorcosim.interface.SI_UNITS)")
+        if self.recorded and (self.type == "String" or self.per_fairlead):
+            raise ValueError(f"{self.name}: only a numeric variable of the model itself (not a "
+                             "String, not a per-fairlead template) can be recorded")
 
     @property
     def per_fairlead(self) -> bool:
@@ -195,8 +215,10 @@ def layout(typename: str, fields: Iterable[str | tuple[str, int]]):
         if not isinstance(f, str):
             names.append(f"{name}_end")
             offsets.append(at)
-    if "size" in names:
-        raise ValueError(f"{typename}: 'size' is the layout's length, not a field name")
+    bad = [n for n in names if n == "size" or (n.endswith("_end") and n[:-4] not in names)]
+    if bad:
+        raise ValueError(f"{typename}: {bad}: 'size' and '<name>_end' are the layout's own "
+                         "fields, not names")
     return namedtuple(typename, [*names, "size"])(*offsets, at)
 
 

@@ -90,3 +90,29 @@ def test_more_lines_than_the_vessel_fmu_takes_run_in_process_only(tmp_path):
     assert refused.status == "failed"
     assert "lines = '13 lines'" in refused.message and "at most 12 fairleads" in refused.message
     assert "--mode inprocess" in refused.message
+
+
+def test_a_unit_whose_initialisation_fails_is_freed_with_the_others(tmp_path, monkeypatch):
+    """The FMU instance exists but its initialisation fails (a bad line file, say): the run
+    never got a unit to close, so the unit frees its own instance and FMI log route."""
+    case = load_case(write_case(tmp_path, duration=1.0, lines=[((160.0, -11.0), -30.0),
+                                                               ((160.0, 11.0), 30.0)]))
+    from moorcosim_orchestrator.fmu_units import FmuError
+
+    closed = []
+    close, initialize = FmuInstance.close, FmuInstance.initialize
+    monkeypatch.setattr(FmuInstance, "close", lambda self: (closed.append(self.name),
+                                                            close(self)))
+
+    def line2_fails(self, *args, **kwargs):
+        if self.name == "line2":
+            raise FmuError("line2: initialisation failed: cannot set up the line")
+        return initialize(self, *args, **kwargs)
+
+    monkeypatch.setattr(FmuInstance, "initialize", line2_fails)
+    before = dict(fmi_logging._handlers)
+    result = run_case(case, tmp_path / "out", mode="fmu", progress=False)
+    assert result.status == "failed" and "cannot set up the line" in result.message
+    assert sorted(closed) == ["line1", "line2", "vessel"]
+    assert fmi_logging._handlers == before
+    assert _open_run_logs() == []

@@ -145,7 +145,7 @@ class Hull:
         """Mass data with the documented defaults (docs/hydro.md, "Mass properties").
 
         G defaults to above the centre of buoyancy on the waterline; radii of gyration default
-        to 0.35 B, 0.25 L_pp, 0.25 L_pp (typical loaded tanker values, thesis-facts note).
+        to 0.35 B, 0.25 L_pp, 0.25 L_pp (typical loaded-tanker values; the thesis gives none).
         """
         xb, _, _ = self.centre_of_buoyancy
         cog = self.cog if self.cog is not None else (xb, 0.0, 0.0)

@@ -130,7 +130,7 @@ def load_particulars(path: str | Path) -> Particulars:
 
 
 def default_particulars() -> Particulars:
-    """ESSO OSAKA (thesis Table 3.3 / thesis-facts.toml), the default hull's particulars."""
+    """ESSO OSAKA (thesis Table 3.3), the default hull's particulars."""
     p = shipped_file("hulls", "esso_osaka.toml")
     with p.open("rb") as f:
         return particulars_from_dict(tomllib.load(f), "esso_osaka.toml")

@@ -22,5 +22,8 @@ INPUTS = LINE.groups["inputs"]
 OUTPUTS = LINE.groups["outputs"]
 (SHAPE,) = LINE.groups["shape"]
 
+if any(v.type == "String" for v in OUTPUTS):
+    raise ValueError("interface.toml: [groups.outputs] lives in the kernel's float array; "
+                     "a String output belongs in a group of its own (like node_positions)")
 OUT = layout("LineOut", [v.name for v in OUTPUTS])
 """Offsets of the kernel's ``out`` array (``OUT.Fx`` ... ``OUT.anchor_moving``, ``OUT.size``)."""

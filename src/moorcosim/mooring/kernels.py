@@ -740,7 +740,8 @@ def advance(nsub, h, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1
             istate[extra + IS.status] = status
             istate[extra + IS.fail_element] = worst
             istate[extra + IS.last_iter] = it
-            out[OUT.residual] = res
+            if res == res:  # no NaN leaves the model: the error reports a non-finite one
+                out[OUT.residual] = res
             fstate[FS.time] = t0 + s * h
             return status
         holding, pull = _update_active_sets(P, T, elem, params, istate, W3v)

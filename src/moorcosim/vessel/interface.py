@@ -40,9 +40,9 @@ INITIAL = tuple(Variable(f"initial_{s.name}", s.unit, f"Initial value: {s.descri
 VESSEL = _DECLARED.with_group("initial", INITIAL, after="fairlead_parameters")
 """Every variable, in the order the vessel FMU registers them."""
 
-LOAD_SOURCES = ("hull", "wind", "drift", "mooring")
-"""The horizontal loads of the record, each as X_<source>, Y_<source> (N) and N_<source>
-(N.m)."""
+LOAD_SOURCES = tuple(v.name[2:] for v in LOADS if v.name.startswith("X_"))
+"""The horizontal loads of the record (hull, wind, drift, mooring), each as X_<source>,
+Y_<source> (N) and N_<source> (N.m)."""
 
 STATE = layout("VesselStateIndex", [s.name for s in STATES])
 """Offsets of the state vector (``STATE.x`` ... ``STATE.pitch_rate``)."""

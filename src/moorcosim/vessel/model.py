@@ -95,6 +95,8 @@ class Vessel:
         the A46 r' + B46 r terms of eq. 2.141 in the roll equation (off: eq. 2.135).
     surge_drift:
         apply the table's surge drift force (the thesis neglects it, 2.5.3).
+    start_time:
+        the time of the initial state (s).
     """
 
     def __init__(self, definition: VesselDefinition | str | Path,
@@ -103,7 +105,10 @@ class Vessel:
                  fairleads: np.ndarray | list | None = None,
                  initial_state: VesselState | None = None, *,
                  horizontal: bool = True, vertical: bool = True, mooring_3d: bool = False,
-                 roll_yaw_coupling: bool = False, surge_drift: bool = False) -> None:
+                 roll_yaw_coupling: bool = False, surge_drift: bool = False,
+                 start_time: float = 0.0) -> None:
+        if not math.isfinite(start_time):
+            raise InputError("start_time", start_time, "must be finite")
         if not isinstance(definition, VesselDefinition):
             definition = load_vessel(definition)
         self.definition = vd = definition
@@ -132,7 +137,7 @@ class Vessel:
         self._vel = np.zeros((n, 3))
         self._zero_forces = np.zeros((n, 3))
         self._fshape = (n, 3)
-        self.time = 0.0
+        self.time = float(start_time)
         self._s[:] = (initial_state or VesselState()).to_array()
         if not np.all(np.isfinite(self._s)):
             raise InputError("initial_state", initial_state, "must be finite")

@@ -41,8 +41,8 @@ FUJIWARA_1998 = {
 }
 """Fujiwara et al. (1998) regression coefficients (thesis Table 2.3; see the module docstring).
 
-n3[1] = +0.0385 follows the independent implementation the facts file was checked against;
-the seed prints -0.0385 (unresolved; the term is about 1 % of N3 for ESSO OSAKA).
+n3[1] = +0.0385 follows the independent implementation the coefficients were checked against;
+our copy of the thesis prints -0.0385 (unresolved; the term is about 1 % of N3 for ESSO OSAKA).
 """
 
 COEFFICIENT_NAMES = ("X0", "X1", "X3", "X5", "Y1", "Y3", "Y5", "N1", "N2", "N3")
