@@ -161,12 +161,10 @@ def _drag(node, i, ux, uy, uz, tx, ty, tz, weight):
     fy = -cdn * uny - cdt * ut * ty
     fz = -cdn * unz - cdt * ut * tz - weight
     ciso = node[i, NODE.cdiso]
-    if ciso != 0.0:
-        um = math.sqrt(ux * ux + uy * uy + uz * uz)
-        fx -= ciso * um * ux
-        fy -= ciso * um * uy
-        fz -= ciso * um * uz
-    return fx, fy, fz
+    if ciso == 0.0:
+        return fx, fy, fz
+    um = math.sqrt(ux * ux + uy * uy + uz * uz)
+    return fx - ciso * um * ux, fy - ciso * um * uy, fz - ciso * um * uz
 
 
 @njit(**INLINE)
@@ -186,14 +184,14 @@ def _seabed_friction(h, lam_c, vfric, fz, i, nn, Tt, TE, vx, vy):
     lies flat, fading to zero at lift-off), regularised below vfric: f = -c v_h with
     c = lambda_c R / max(|v_h|, vfric). With Houbolt's v = 11/(6h) (r^{n+1} - Q) the term
     moves into the horizontal mass as k = 11 h c / 12 (docs/mooring.md).
+
+    (No local is reassigned here: numba's inlining of a helper that updates a local in
+    place compiled the node loop 25 % slower, measured.)
     """
-    fzt = fz
-    if i < nn - 1:
-        fzt += Tt[i] * TE[i, 2]
-    if i > 0:
-        fzt -= Tt[i - 1] * TE[i - 1, 2]
-    vh = math.sqrt(vx * vx + vy * vy)
-    return 11.0 * h / 12.0 * lam_c * max(-fzt, 0.0) / max(vh, vfric)
+    above = Tt[i] * TE[i, 2] if i < nn - 1 else 0.0
+    below = Tt[i - 1] * TE[i - 1, 2] if i > 0 else 0.0
+    reaction = max(-(fz + above - below), 0.0)
+    return 11.0 * h / 12.0 * lam_c * reaction / max(math.sqrt(vx * vx + vy * vy), vfric)
 
 
 @njit(**INLINE)
@@ -587,9 +585,8 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, W3v, W1v, Bm):
     Returns (status, Newton iterations, residual, worst element).
     """
     nn = X.shape[1]
-    P = W3v[W3.p]
-    RN = W3v[W3.rn]
-    Tt = W1v[W1.t]
+    P, RN, A, Bc, G, D = W3v[W3.p], W3v[W3.rn], W3v[W3.a], W3v[W3.b], W3v[W3.g], W3v[W3.d]
+    Tt, CUR = W1v[W1.t], W1v[W1.cur]
     slack = istate[nn:nn + nn - 1]
     tol = params[PA.tol]
     max_iter = int(params[PA.max_iter])
@@ -602,11 +599,11 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, W3v, W1v, Bm):
         # tensions of the last pass, slack ones zero): it is close, Newton needs few passes
         n_eval = 0
         while True:
-            _coefficients(h, t_new, pf, X[0], X[1], X[2], RN, Tt, W1v[W1.cur], node, elem,
-                          params, istate, W3v, Bm)
+            _coefficients(h, t_new, pf, X[0], X[1], X[2], RN, Tt, CUR, node, elem, params,
+                          istate, W3v, Bm)
             n_eval += 1
-            it, res, worst = _newton(W3v[W3.a], W3v[W3.b], W3v[W3.g], Tt, P, elem, slack, tol,
-                                     max_iter - total_it, W1v, W3v[W3.d])
+            it, res, worst = _newton(A, Bc, G, Tt, P, elem, slack, tol, max_iter - total_it,
+                                     W1v, D)
             total_it += it
             if res != res:
                 return STATUS_NOT_FINITE, total_it, res, worst

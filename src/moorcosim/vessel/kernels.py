@@ -40,7 +40,7 @@ from ..jit import guard_cache
 from .hull_forces import hull_lateral
 from .interface import LOAD, STATE
 from .kinematics import fairlead_kinematics
-from .seakeeping import H_DN, H_DX, H_DY, H_E, heading_row
+from .seakeeping import H_COLS, H_DN, H_DX, H_DY, H_E, heading_row
 from .wind import wind_force
 
 PV = layout("VesselParams", [
@@ -56,8 +56,10 @@ PV = layout("VesselParams", [
 ])
 """The packed parameter vector ``P`` (written once by ``Vessel``)."""
 
-WK = layout("VesselWork", ["k1", "k2", "k3", "k4", "tmp", "row"])
-"""Rows of the RK4 scratch array ``W`` (shape (WK.size, STATE.size))."""
+WK = layout("VesselWork", ["k1", "k2", "k3", "k4", "tmp", "row", "rec"])
+"""Rows of the scratch array ``W``, shape (WK.size, STATE.size + LOAD.size): the RK4 stages
+and their state (the first STATE.size columns), the heading row of the tables (H_COLS), the
+loads record of the step (LOAD.size, kept only on success)."""
 
 STATUS_OK = 0
 STATUS_NOT_FINITE_STATE = 1
@@ -251,26 +253,36 @@ def _record(loads, XH, YH, NH, XW, YW, NW, XD, YD, ND, XT, YT, NT, e0, e1, e2, F
     loads[LOAD.drift_angle] = beta
 
 
+@njit(**INLINE)
+def _stage(s, tmp, h, k):
+    """tmp = s + h k: the state at which an RK4 stage evaluates the rates."""
+    for i in range(s.shape[0]):
+        tmp[i] = s[i] + h * k[i]
+
+
 @njit(cache=True)
-def step(s: np.ndarray, W: np.ndarray, t: float, dt: float, P: np.ndarray, H: np.ndarray,
-         fl: np.ndarray, F: np.ndarray, pos: np.ndarray, vel: np.ndarray,
-         loads: np.ndarray, rec: np.ndarray) -> int:
-    """One RK4 step of the twelve states s; W is scratch (``WK``), rec a scratch loads
-    record. On success s, the loads record (at the start of the step) and the fairlead
-    kinematics at t + dt are updated; on failure nothing is. Returns a STATUS_* code."""
+def step(values: np.ndarray, W: np.ndarray, t: float, dt: float, P: np.ndarray,
+         H: np.ndarray, fl: np.ndarray, F: np.ndarray, pos: np.ndarray, vel: np.ndarray) -> int:
+    """One RK4 step of the twelve states; ``values`` holds the states then the loads record
+    (``OUT``), W is scratch (``WK``). On success the states, the loads record (at the start
+    of the step) and the fairlead kinematics at t + dt are updated; on failure nothing is.
+    Returns a STATUS_* code."""
     for j in range(F.shape[0]):
         for c in range(3):
             if not math.isfinite(F[j, c]):
                 return STATUS_NOT_FINITE_FORCE
-    k1, k2, k3, k4 = W[WK.k1], W[WK.k2], W[WK.k3], W[WK.k4]
-    tmp, row = W[WK.tmp], W[WK.row]
-    n = s.shape[0]
+    n = STATE.size
+    s, loads = values[:n], values[n:]
+    k1, k2, k3, k4 = W[WK.k1, :n], W[WK.k2, :n], W[WK.k3, :n], W[WK.k4, :n]
+    tmp, row, rec = W[WK.tmp, :n], W[WK.row, :H_COLS], W[WK.rec, :LOAD.size]
     _derivs(t, s, P, H, fl, F, k1, row, rec, True)
     # the later stages at t + dt/2, t + dt/2, t + dt, from the one before (classical RK4)
-    for stage, k_prev, k_new in ((0.5, k1, k2), (0.5, k2, k3), (1.0, k3, k4)):
-        for i in range(n):
-            tmp[i] = s[i] + stage * dt * k_prev[i]
-        _derivs(t + stage * dt, tmp, P, H, fl, F, k_new, row, loads, False)
+    _stage(s, tmp, 0.5 * dt, k1)
+    _derivs(t + 0.5 * dt, tmp, P, H, fl, F, k2, row, loads, False)
+    _stage(s, tmp, 0.5 * dt, k2)
+    _derivs(t + 0.5 * dt, tmp, P, H, fl, F, k3, row, loads, False)
+    _stage(s, tmp, dt, k3)
+    _derivs(t + dt, tmp, P, H, fl, F, k4, row, loads, False)
     for i in range(n):
         tmp[i] = s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         if not math.isfinite(tmp[i]):
@@ -287,11 +299,12 @@ def step(s: np.ndarray, W: np.ndarray, t: float, dt: float, P: np.ndarray, H: np
 
 
 @njit(cache=True)
-def evaluate(s: np.ndarray, W: np.ndarray, t: float, P: np.ndarray, H: np.ndarray,
-             fl: np.ndarray, F: np.ndarray, pos: np.ndarray, vel: np.ndarray,
-             loads: np.ndarray) -> None:
+def evaluate(values: np.ndarray, W: np.ndarray, t: float, P: np.ndarray, H: np.ndarray,
+             fl: np.ndarray, F: np.ndarray, pos: np.ndarray, vel: np.ndarray) -> None:
     """Loads and fairlead kinematics at the current state, without stepping."""
-    _derivs(t, s, P, H, fl, F, W[WK.k1], W[WK.row], loads, True)
+    n = STATE.size
+    s = values[:n]
+    _derivs(t, s, P, H, fl, F, W[WK.k1, :n], W[WK.row, :H_COLS], values[n:], True)
     fairlead_kinematics(s, P[PV.zg], fl, pos, vel)
 
 

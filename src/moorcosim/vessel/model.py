@@ -22,6 +22,7 @@ from .definition import VesselDefinition, load_vessel
 from .environment import Environment
 from .interface import LOAD, LOAD_SOURCES, OUT, STATE
 from .kernels import PV, WK
+from .kernels import step as _kernel_step
 from .seakeeping import H_COLS, SeakeepingCoefficients, coefficients_at, read_table_file
 
 STATE_NAMES = tuple(n for n in STATE._fields if n != "size")
@@ -127,11 +128,10 @@ class Vessel:
         else:
             self.H = np.zeros((2, H_COLS))
             self.H[1, 0] = 2.0 * math.pi
-        self._W = np.zeros((WK.size, STATE.size))
+        self._W = np.zeros((WK.size, OUT.size))
         self._values = np.zeros(OUT.size)  # the states, then the loads record
         self._s = self._values[:STATE.size]
         self._loads = self._values[STATE.size:]
-        self._loads_new = np.zeros(LOAD.size)  # the step's record, kept only on success
         self._outputs = NamedView(self._values, OUT)
         self._pos = np.zeros((n, 3))
         self._vel = np.zeros((n, 3))
@@ -251,29 +251,35 @@ class Vessel:
         to roll back) and MoorcosimError when the state would become non-finite (it is kept
         at t).
         """
-        forces = self._forces(forces)
+        if (type(forces) is not np.ndarray or forces.shape != self._fshape
+                or forces.dtype != np.float64 or not forces.flags.c_contiguous):
+            forces = self._forces(forces)  # the slow path: convert, or say what is wrong
         if not dt > 0.0:
             raise InputError("dt", dt, "must be > 0")
         now = self.time
-        if abs(t - now) > 1e-9 * max(1.0, abs(now)) + 1e-12:
+        if not abs(t - now) <= 1e-9 * (abs(now) + 1.0):
             raise InputError("t", t, f"must equal the vessel's time {now!r} (use set_state to "
                                      "roll back)")
-        status = K.step(self._s, self._W, t, dt, self.P, self.H, self.fairleads, forces,
-                        self._pos, self._vel, self._loads, self._loads_new)
+        status = _kernel_step(self._values, self._W, t, dt, self.P, self.H, self.fairleads,
+                              forces, self._pos, self._vel)
+        if status:
+            self._raise_failure(status, t, dt, forces)
+        self.time = t + dt
+        return self._pos, self._vel
+
+    @staticmethod
+    def _raise_failure(status: int, t: float, dt: float, forces: np.ndarray) -> None:
         if status == K.STATUS_NOT_FINITE_FORCE:
             bad = forces[~np.isfinite(forces).all(axis=1)]
             raise InputError("fairlead_forces", bad.tolist(), "must be finite numbers (N)")
-        if status != K.STATUS_OK:
-            raise MoorcosimError(f"vessel state became non-finite in the step from t = {t:.6g}"
-                                 f" s (dt = {dt:g} s); the state is kept at t")
-        self.time = t + dt
-        return self._pos, self._vel
+        raise MoorcosimError(f"vessel state became non-finite in the step from t = {t:.6g} s "
+                             f"(dt = {dt:g} s); the state is kept at t")
 
     def evaluate(self, forces: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Loads and fairlead kinematics at the current state (no step): for initialisation."""
         f = self._forces(None if forces is None else np.ascontiguousarray(forces, dtype=float))
-        K.evaluate(self._s, self._W, self.time, self.P, self.H, self.fairleads, f, self._pos,
-                   self._vel, self._loads)
+        K.evaluate(self._values, self._W, self.time, self.P, self.H, self.fairleads, f,
+                   self._pos, self._vel)
         return self._pos, self._vel
 
     def settle_vertical(self, forces: np.ndarray) -> VesselState:
