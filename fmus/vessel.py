@@ -165,7 +165,7 @@ class Vessel(MoorcosimSlave):
                                              for t in FAIRLEAD_PARAMETERS))
                      for k in range(1, n + 1)]
         env = Environment(**{v.name: p[v.name] for v in ENVIRONMENT})
-        state = VesselState(**{s.name: p[f"initial_{s.name}"] for s in STATES})
+        state = VesselState(**{s.name: p[q.name] for q, s in zip(INITIAL, STATES, strict=True)})
         vessel = VesselModel(vd, p["table_file"], env,
                              fairleads=np.array(fairleads, dtype=float).reshape(n, 3),
                              initial_state=state, start_time=self._start_time,

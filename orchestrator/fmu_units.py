@@ -38,6 +38,7 @@ from moorcosim.vessel.interface import (
     FAIRLEAD_INPUTS,
     FAIRLEAD_OUTPUTS,
     FAIRLEAD_PARAMETERS,
+    INITIAL,
     STATES,
 )
 
@@ -369,8 +370,8 @@ class FmuVessel:
         hull = setup.fairleads_hull
         env = setup.environment
         reals = {v.name: getattr(env, v.name) for v in ENVIRONMENT if v.type == "Real"}
-        reals.update({f"initial_{s.name}": getattr(setup.initial_state, s.name)
-                      for s in STATES})
+        reals.update({p.name: getattr(setup.initial_state, s.name)
+                      for p, s in zip(INITIAL, STATES, strict=True)})
         for k in range(n):  # the templates' order is that of the hull coordinates x, y, z
             for template, value in zip(FAIRLEAD_PARAMETERS, hull[k], strict=True):
                 reals[template.for_fairlead(k + 1).name] = value
