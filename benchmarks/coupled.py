@@ -14,8 +14,8 @@ the multi-rate run and the all-0.01-s run (the largest of each on the last line)
 ``coupled_rtf=<all at 0.01> multirate_rtf=<multi-rate, automatic> inprocess_rtf=<in process>
 max_dmax=<largest relative difference of a line's maximum tension> max_dmean=<... mean>``.
 
-    .venv/bin/python benchmarks/coupled.py [--duration S] [--case FILE] [--line-dt-comm S]
-        [--skip-inprocess]
+    .venv/bin/python benchmarks/coupled.py [--duration S] [--case FILE] [--line-dt-comm S ...]
+        [--line-tolerance TOL] [--skip-inprocess]
 """
 
 from __future__ import annotations
@@ -69,13 +69,22 @@ def tension_differences(ref: dict, other: dict) -> dict[str, tuple[float, float]
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--line-dt-comm", type=float, default=0.1,
-                    help="the lines' communication step of the multi-rate run, s")
+    ap.add_argument("--line-dt-comm", type=float, nargs="+", default=[0.1],
+                    help="the lines' communication step of the multi-rate run, s (several: "
+                         "one multi-rate run each; the last line reports the first)")
+    ap.add_argument("--line-tolerance", type=float, default=None,
+                    help="tolerance_tension of the automatic line step (default: the case's)")
     ap.add_argument("--skip-inprocess", action="store_true")
     case, args = bench_case("chapter5/5-1B.toml", ap)
-    multi = case.with_simulation(line_dt=0.0, line_dt_comm=args.line_dt_comm)
+    tol = args.line_tolerance or case.simulation.line_tolerance
+    variants = {}
+    for i, comm in enumerate(args.line_dt_comm):
+        label = "multirate" if i == 0 else f"multirate-{comm:g}"
+        variants[label] = comm
     prepare_fmus()  # build and extract outside the timing (cached between runs)
-    runs = [("fmu", case, "fmu"), ("multirate", multi, "fmu")]
+    runs = [("fmu", case, "fmu")] + [
+        (label, case.with_simulation(line_dt=0.0, line_dt_comm=comm, line_tolerance=tol), "fmu")
+        for label, comm in variants.items()]
     if not args.skip_inprocess:
         runs.append(("inprocess", case, "inprocess"))
     results = {}
@@ -89,13 +98,16 @@ def main() -> None:
                   f"{r.summary['real_time_factor']:.1f}, peak RSS so far "
                   f"{peak_rss_mb():.0f} MB", flush=True)
     fmu = results["fmu"]
-    print(f"multi-rate: lines every {args.line_dt_comm} s, automatic internal step "
-          f"(tolerance_tension default); vessel every {case.simulation.dt} s")
-    diffs = tension_differences(fmu, results["multirate"])
-    for name, (dmax, dmean) in diffs.items():
-        print(f"  {name}: max tension {100 * dmax:+.3f} %, mean tension {100 * dmean:+.3f} %")
-    dmax = max(abs(d[0]) for d in diffs.values())
-    dmean = max(abs(d[1]) for d in diffs.values())
+    for label, comm in reversed(variants.items()):  # the first variant printed last
+        print(f"{label}: lines every {comm} s, automatic internal step (tolerance_tension "
+              f"{tol:g}); vessel every {case.simulation.dt} s; real-time factor "
+              f"{results[label]['real_time_factor']:.1f}")
+        diffs = tension_differences(fmu, results[label])
+        for name, (dmax, dmean) in diffs.items():
+            print(f"  {name}: max tension {100 * dmax:+.3f} %, "
+                  f"mean tension {100 * dmean:+.3f} %")
+        dmax = max(abs(d[0]) for d in diffs.values())
+        dmean = max(abs(d[1]) for d in diffs.values())
     inp_rtf = float("nan")
     if "inprocess" in results:
         inp = results["inprocess"]

@@ -119,6 +119,7 @@ def test_the_line_fmu_runs_in_a_clean_c_host_two_instances_and_threads(master, f
             np.testing.assert_allclose(got[k], ref, rtol=1e-9, atol=1e-6)
 
 
+@pytest.mark.slow  # 27 s; the line FMU's test above runs the same C host by default
 def test_the_vessel_fmu_runs_in_a_clean_c_host(master, fmus, tmp_path):
     folder, md = _unzip(fmus["Vessel"], tmp_path / "vessel")
     steps = 100

@@ -273,10 +273,14 @@ def test_a_one_element_line_warns_naming_the_catenary_tension(tmp_path):
             assert abs(lumped - catenary) / catenary > 0.02
 
 
-def test_the_shipped_cases_have_no_warnings(tmp_path):
+@pytest.mark.parametrize("folder", [
+    "chapter4", "chapter5", "lines",
+    pytest.param("chapter3", marks=pytest.mark.slow),  # 129 cases, 70 s: slow
+])
+def test_the_shipped_cases_have_no_warnings(tmp_path, folder):
     """The thesis's cases are plausible: `cases --check` lists no warning for them (a
     check that fired there would be too strict)."""
-    proc = _cli("cases", str(REPO / "cases"), "--check", cwd=tmp_path)
+    proc = _cli("cases", str(REPO / "cases" / folder), "--check", cwd=tmp_path)
     assert proc.returncode == 0, proc.stdout
     assert "warning" not in proc.stdout.replace("0 with warnings", "")
     assert proc.stdout.rstrip().endswith("0 invalid, 0 with warnings")

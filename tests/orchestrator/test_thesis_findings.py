@@ -71,6 +71,7 @@ def test_excursion_shrinks_from_single_to_double_to_turret_mooring(results):
     assert s["SL"] > s["DL"] > s["SP"]
 
 
+@pytest.mark.slow  # 35-40 s each: kept out of the default suite (README, "Tests")
 def test_waves_at_60_deg_roll_the_vessel_more_than_at_30_deg(results):
     """Thesis 3.5.4: the larger the beam component of the waves, the larger the roll. Spread
     mooring holds the heading, so the wave direction alone changes (SM-17: waves from 30 deg,
@@ -89,6 +90,7 @@ def _group_tension(summary: dict) -> np.ndarray:
     return np.array([max(t[0:3]), max(t[3:6]), max(t[6:9])])
 
 
+@pytest.mark.slow  # 35-40 s each: kept out of the default suite (README, "Tests")
 def test_collinear_loads_in_line_with_group_II_load_group_II_most(results):
     """Case 4A: wave, wind and current from 120 deg, in line with group II."""
     summary, _ = results("chapter5/5-4A.toml")
@@ -96,6 +98,7 @@ def test_collinear_loads_in_line_with_group_II_load_group_II_most(results):
     assert np.argmax(g) == 1
 
 
+@pytest.mark.slow  # 35-40 s each: kept out of the default suite (README, "Tests")
 def test_loads_between_groups_I_and_II_are_shared_by_both(results):
     """Case 3A: from 60 deg, between groups I and II: both carry the load, III much less."""
     summary, _ = results("chapter5/5-3A.toml")
