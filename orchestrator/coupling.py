@@ -24,7 +24,11 @@ of the last two values would carry the line's ringing (touchdown events, its axi
 sampled at 1/(M dt)) into the vessel, amplified by up to 2x over the interval, while holding
 the force bounds it by the values the lines computed; the vessel's slow response
 (wave-frequency periods of 10 s, slow drift of minutes) filters the hold's lag of M dt / 2.
-With M = 1 (the default) the loop is exactly the one above.
+With M = 1 (the default) the loop is exactly the one above. Inside an interval the forces
+have not changed and the fairleads are not needed: there the vessel "coasts"
+(``VesselUnit.coast``: through FMI only fmi2DoStep, the inputs set at the interval's first
+step kept, no output read), the same numbers for fewer FMI calls; a line released inside an
+interval makes the next vessel step a full one (its force row, now 0, is set).
 
 Line breaks (``[[events]] kind = "line_break"``, docs/design.md 2): a line breaking at t_b is
 released at the communication step k_b = ``release_step(t_b, dt)``, the first whose start time
@@ -80,6 +84,7 @@ class CouplingLoop:
         vessel.bind(self.forces, need_velocities=self.jacobi)
         self.pos, self.vel = vessel.initial()
         self.step_index = 0
+        self._forces_changed = False  # forces set to 0 by a release inside a line interval
         # line breaks: (release step, line index), in order of the step
         index = {ln.name: i for i, ln in enumerate(lines)}
         for ev in events:
@@ -102,8 +107,18 @@ class CouplingLoop:
         """One communication step t -> t + dt."""
         t = self.step_index * self.dt
         dt = self.dt
-        pos1, vel1 = self.vessel.step(t, dt)
         every = self.line_every
+        phase = self.step_index % every
+        if 0 < phase < every - 1 and not self._forces_changed:
+            # inside a line interval: the forces are those the vessel has (held), and the
+            # fairleads are not needed until the interval's last step
+            self.vessel.coast(t, dt)
+            self.step_index += 1
+            if self.step_index == self._next_release:
+                self._release()
+            return
+        self._forces_changed = False
+        pos1, vel1 = self.vessel.step(t, dt)
         if every == 1:
             _line_inputs(self.line_inputs, self.pos, self.vel, pos1, vel1, dt, self.jacobi)
             for ln in self._active:
@@ -130,6 +145,7 @@ class CouplingLoop:
             self.forces[i, :] = 0.0
             self.release_steps[self.lines[i].name] = k
         self._active = [ln for i, ln in enumerate(self.lines) if not self.released[i]]
+        self._forces_changed = True  # the next vessel step sets its inputs again
         self._next_release = self._schedule[0][0] if self._schedule else -1
 
 

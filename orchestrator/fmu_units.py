@@ -445,6 +445,11 @@ class FmuVessel:
                            f"{self.inst.last_error or 'no message logged'}")
         return self._pos, self._vel
 
+    def coast(self, t, dt):
+        if self._do(self._c, t, dt, 1):  # inputs as set before (FMI keeps them), none read
+            raise FmuError(f"vessel: the step from t = {t:g} s failed: "
+                           f"{self.inst.last_error or 'no message logged'}")
+
     def record(self, motions, loads):
         self._channels.read(self._row)
         motions[:] = self._row[:len(MOTIONS)]

@@ -45,6 +45,11 @@ class VesselUnit(Protocol):
     def step(self, t: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """Advance t -> t + dt under the bound forces; positions, velocities at t + dt."""
 
+    def coast(self, t: float, dt: float) -> None:
+        """``step`` under the forces of the previous step (not read again: they have not
+        changed), the fairleads not read back: the multi-rate loop's vessel steps inside a
+        line interval (orchestrator/coupling.py). Same numbers as ``step``."""
+
     def record(self, motions: np.ndarray, loads: np.ndarray) -> None:
         """Fill MOTIONS and LOADS (body frame X, Y, N of hull, wind, drift, mooring)."""
 
@@ -97,6 +102,9 @@ class DirectVessel:
 
     def step(self, t, dt):
         return self.model.step(t, dt, self._forces)
+
+    def coast(self, t, dt):
+        self.model.step(t, dt, self._forces)
 
     def record(self, motions, loads):
         out = self.model.outputs.array

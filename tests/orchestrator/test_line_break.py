@@ -120,7 +120,8 @@ def test_release_step_is_the_first_step_starting_at_or_after_the_break(time, dt,
 
 
 class _Vessel:
-    """A vessel unit that records the forces it is stepped with (two fairleads at rest)."""
+    """A vessel unit that records the forces it is stepped with (two fairleads at rest). As
+    an FMU: ``step`` sets the inputs from the bound forces, ``coast`` keeps those last set."""
 
     n_fairleads = 2
 
@@ -134,8 +135,12 @@ class _Vessel:
         return np.zeros((2, 3)), np.zeros((2, 3))
 
     def step(self, t, dt):
-        self.seen.append(self.forces.copy())
+        self.inputs = self.forces.copy()
+        self.seen.append(self.inputs)
         return np.zeros((2, 3)), np.zeros((2, 3))
+
+    def coast(self, t, dt):
+        self.seen.append(self.inputs.copy())
 
 
 class _Line:
@@ -154,15 +159,19 @@ class _Line:
 
 
 @pytest.mark.parametrize("coupling", ["gauss-seidel", "jacobi"])
-def test_the_loop_stops_a_broken_line_and_zeroes_its_force(coupling):
+@pytest.mark.parametrize("every", [1, 6])
+def test_the_loop_stops_a_broken_line_and_zeroes_its_force(coupling, every):
     """A break at t = 0.25 s with dt = 0.1 s: released at step 3 (t = 0.3 s). The line is
     advanced in steps 0, 1, 2 only; the vessel's steps from t = 0.3 s on see no force from
-    it, the other line's force throughout."""
+    it, the other line's force throughout. Multi-rate (lines every 6 steps): the release
+    falls inside the lines' first interval, where the vessel coasts on the forces set
+    before; its next step sets them again (the line never advanced)."""
     vessel, lines = _Vessel(), [_Line("a"), _Line("b")]
-    loop = CouplingLoop(vessel, lines, 0.1, coupling, events=[LineBreak("b", 0.25)])
+    loop = CouplingLoop(vessel, lines, 0.1, coupling, events=[LineBreak("b", 0.25)],
+                        line_every=every)
     for _ in range(6):
         loop.step()
-    assert (lines[0].steps, lines[1].steps) == (6, 3)
+    assert (lines[0].steps, lines[1].steps) == ((6, 3) if every == 1 else (1, 0))
     assert loop.release_steps == {"b": 3} and list(loop.released) == [False, True]
     seen = np.array(vessel.seen)
     np.testing.assert_array_equal(seen[:, 0], np.tile((1.0, 2.0, 3.0), (6, 1)))

@@ -48,8 +48,12 @@ class _Vessel:
         return self._at(0.0)
 
     def step(self, t, dt):
-        self.seen.append(self.forces.copy())
+        self.inputs = self.forces.copy()  # as an FMU: step sets the inputs
+        self.seen.append(self.inputs)
         return self._at(t + dt)
+
+    def coast(self, t, dt):  # as an FMU: the inputs last set
+        self.seen.append(self.inputs.copy())
 
 
 class _Line:
@@ -71,8 +75,12 @@ def test_lines_advance_once_per_interval_and_the_vessel_sees_their_forces_held(c
     dt, every = 0.1, 3
     vessel, lines = _Vessel(2), [_Line("a"), _Line("b")]
     loop = CouplingLoop(vessel, lines, dt, coupling, line_every=every)
+    coasted = []
+    vessel_coast = vessel.coast
+    vessel.coast = lambda t, h: (coasted.append(round(t, 12)), vessel_coast(t, h))
     for _ in range(9):
         loop.step()
+    assert coasted == [0.1, 0.4, 0.7]  # inside each interval: neither set nor read
     for ln in lines:
         assert [(round(t, 12), round(h, 12)) for t, h, _ in ln.calls] == [
             (0.0, 0.3), (0.3, 0.3), (0.6, 0.3)]
