@@ -24,6 +24,12 @@ of the last two values would carry the line's ringing (touchdown events, its axi
 sampled at 1/(M dt)) into the vessel, amplified by up to 2x over the interval, while holding
 the force bounds it by the values the lines computed; the vessel's slow response
 (wave-frequency periods of 10 s, slow drift of minutes) filters the hold's lag of M dt / 2.
+Measured: a lag-free variant (the lines first along the vessel's predicted path, x + v h +
+a h^2 / 2, then the vessel under their forces interpolated between the interval's ends)
+moved no line's maximum tension by more than 0.03 % against the hold (5-1B shortened to
+3000 s, lines every 0.1 s, fixed and automatic internal steps; benchmarks/README.md,
+"Coupled run"): what moves the leeward lines' peaks is the lines' internal step, not the
+hold, so the variant was not kept.
 With M = 1 (the default) the loop is exactly the one above. Inside an interval the forces
 have not changed and the fairleads are not needed: there the vessel "coasts"
 (``VesselUnit.coast``: through FMI only fmi2DoStep, the inputs set at the interval's first

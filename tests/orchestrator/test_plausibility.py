@@ -274,7 +274,7 @@ def test_a_one_element_line_warns_naming_the_catenary_tension(tmp_path):
 
 
 @pytest.mark.parametrize("folder", [
-    "chapter4", "chapter5", "lines",
+    "chapter4", "chapter5",  # (cases/lines holds line files: checked with the cases)
     pytest.param("chapter3", marks=pytest.mark.slow),  # 129 cases, 70 s: slow
 ])
 def test_the_shipped_cases_have_no_warnings(tmp_path, folder):
