@@ -6,10 +6,13 @@
    the 600 s after the 5500-s ramp).
 2. Writes the nine lines (anchors placed as our run places them, and fixed: the Table 5.1
    anchors may drag but hold in 5-1B, MoorDyn has no dragging anchor) as one MoorDyn file
-   (``write_moordyn``, docs/mooring.md 11) and finds MoorDyn-C's largest stable step among
-   10, 5, 2, 1 and 0.5 ms: over the first ``--trial`` s of the window, finite and with every
-   line's maximum fairlead force over the trial's second half within 5 % of the 0.5-ms
-   run's.
+   (``write_moordyn``, docs/mooring.md 11; its initial-condition solve given up to
+   ``TmaxIC`` = 600 s instead of MoorDyn's 120 s, after which it had not settled) and finds
+   MoorDyn-C's largest stable step among 10, 5, 2, 1 and 0.5 ms: the largest that runs the
+   first ``--trial`` s of the window without an error and with finite forces (the issue's
+   "largest stable step"). Each step's largest difference of a line's maximum fairlead
+   force over the trial's second half from the 0.5-ms run's is printed beside it (its
+   accuracy; not a criterion: MoorDyn's start-up transient depends on dtM).
 3. Times MoorDyn-C (the ``moordyn`` PyPI package, explicit RK2) over the window at that step,
    driven every 0.1 s with the recorded positions and their mean velocities (as
    ``tests/mooring/test_moordyn_c.py``): its real-time factor for the nine lines alone.
@@ -81,7 +84,7 @@ def moordyn_file(case, folder: Path) -> Path:
     defs = [replace(d, anchor=replace(d.anchor, fixed=True)) for d in defs]
     text = write_moordyn(defs)
     head = next(ln for ln in text.splitlines() if "---" in ln and "OPTIONS" in ln)
-    text = text.replace(head, head + "\n1  disableOutTime", 1)
+    text = text.replace(head, head + "\n1  disableOutTime\n600  TmaxIC", 1)
     path = folder / "table51_nine.dat"
     path.write_text(text)
     return path
@@ -147,9 +150,11 @@ def main() -> None:
         chosen = STEPS[-1]
         for dtm in STEPS:
             fmax, wall = run_moordyn(path, dtm, x, args.trial)
-            ok = bool(np.all(np.isfinite(fmax)) and np.all(np.abs(fmax / ref - 1) < 0.05))
+            ok = bool(np.all(np.isfinite(fmax)))
+            diff = (f", largest max-force difference from the {STEPS[-1]}-s run "
+                    f"{100 * np.max(np.abs(fmax / ref - 1)):.2f} %") if ok else ""
             print(f"  MoorDyn-C dtM = {dtm} s over {args.trial:g} s: "
-                  f"{'stable' if ok else 'unstable'}"
+                  f"{'stable' if ok else 'unstable'}{diff}"
                   + (f", wall {wall:.1f} s" if math.isfinite(wall) else ""), flush=True)
             if ok:
                 chosen = dtm
