@@ -5,11 +5,12 @@ seed 1; 10 800 s after a 1000-s ramp, dt = 0.01 s, nine Table 5.1 lines, the ves
 tables and Cummins memory) as the co-simulation of one Vessel.fmu and nine MooringLine.fmu
 (``moorcosim run``). The FMUs are built and extracted before the timing. Prints the machine,
 the wall time and the real-time factor (simulated seconds per wall second).
-``--line-dt``/``--line-dt-comm`` run the case with other line steps (``--line-dt 0
---line-dt-comm 0.1``: the multi-rate mode with the automatic line step of issue "Speed");
-``--compare`` also runs the case as written (the lines at their 0.01-s steps) and prints per
-line the relative difference of the maximum and mean fairlead tension after the ramp, and of
-the whole run, against it. Last line: ``irregular_rtf=<x>`` (the run with the given steps).
+By default the lines run in the multi-rate mode with the automatic internal step (issue
+"Speed": ``--line-dt 0 --line-dt-comm 0.05``; the vessel every 0.01 s), the setting a
+design study would use; ``--line-dt 0.01 --line-dt-comm 0.01`` runs the case as written
+(every unit at 0.01 s). ``--compare`` also runs the case as written and prints per line the
+relative difference of the maximum and mean fairlead tension after the ramp, and of the
+whole run, against it. Last line: ``irregular_rtf=<x>`` (the run with the given steps).
 
     .venv/bin/python benchmarks/irregular.py [--duration S] [--case FILE] [--mode fmu|inprocess]
         [--line-dt S] [--line-dt-comm S] [--compare]
@@ -32,8 +33,10 @@ from moorcosim_orchestrator.run import run_case  # noqa: E402
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--mode", default="fmu", choices=("fmu", "inprocess"))
-    ap.add_argument("--line-dt", type=float, help="the lines' internal step (0: automatic)")
-    ap.add_argument("--line-dt-comm", type=float, help="the lines' communication step, s")
+    ap.add_argument("--line-dt", type=float, default=0.0,
+                    help="the lines' internal step (0, the default: automatic)")
+    ap.add_argument("--line-dt-comm", type=float, default=0.05,
+                    help="the lines' communication step, s (default 0.05)")
     ap.add_argument("--compare", action="store_true",
                     help="also run the case as written and compare the tensions")
     written, args = bench_case("chapter5/5-1B-jonswap.toml", ap)
