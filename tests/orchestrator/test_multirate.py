@@ -184,6 +184,20 @@ def test_bad_multirate_settings_name_the_field(tmp_path, extra, key, message):
     assert message in str(err.value)
 
 
+@pytest.mark.parametrize(("duration", "extra", "message"), [
+    (60.005, "", "whole multiple of dt = 0.01"),
+    (60.2, "line_dt_comm = 0.25", "line_dt_comm = 0.25"),
+])
+def test_a_duration_that_is_not_whole_steps_is_named(tmp_path, duration, extra, message):
+    """round(duration / dt) steps would end before or after the duration (60.005 s: 6000
+    or 6001 steps of 0.01 s), and a last part-interval of the lines would leave them behind
+    the vessel: the duration must be whole steps of both."""
+    path = write_case(tmp_path, duration=duration, extra_sim=extra)
+    with pytest.raises(InputError, match=r"simulation\.duration") as err:
+        load_case(path)
+    assert message in str(err.value)
+
+
 def test_automatic_line_step_and_multirate_are_accepted(tmp_path):
     sim = load_case(write_case(tmp_path, extra_sim="line_dt = 0.0\nline_dt_comm = 0.1")
                     ).simulation

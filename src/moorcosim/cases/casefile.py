@@ -569,6 +569,11 @@ def _check_simulation(sim: SimulationSpec, r: FieldReader) -> None:
                      "(or 0: the automatic step)")
     for step, what in ((sim.dt, f"dt = {sim.dt}"),
                        (comm, f"the lines' communication step line_dt_comm = {comm}")):
+        # a run takes whole steps: round(duration / dt) steps would end before or after the
+        # duration, and a last part-interval would leave the lines behind the vessel
+        if not _whole_multiple(sim.duration, step):
+            raise r.fail("simulation.duration", sim.duration,
+                         f"must be a whole multiple of {what}")
         if not _whole_multiple(sim.output_interval, step):
             raise r.fail("simulation.output_interval", sim.output_interval,
                          f"must be a whole multiple of {what}")
