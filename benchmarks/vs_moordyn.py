@@ -6,8 +6,7 @@
    the 600 s after the 5500-s ramp).
 2. Writes the nine lines (anchors placed as our run places them, and fixed: the Table 5.1
    anchors may drag but hold in 5-1B, MoorDyn has no dragging anchor) as one MoorDyn file
-   (``write_moordyn``, docs/mooring.md 11; its initial-condition solve given up to
-   ``TmaxIC`` = 600 s instead of MoorDyn's 120 s, after which it had not settled) and finds
+   (``write_moordyn``, docs/mooring.md 11) and finds
    MoorDyn-C's largest stable step among 10, 5, 2, 1 and 0.5 ms: the largest that runs the
    first ``--trial`` s of the window without an error and with finite forces (the issue's
    "largest stable step"). Each step's largest difference of a line's maximum fairlead
@@ -84,7 +83,7 @@ def moordyn_file(case, folder: Path) -> Path:
     defs = [replace(d, anchor=replace(d.anchor, fixed=True)) for d in defs]
     text = write_moordyn(defs)
     head = next(ln for ln in text.splitlines() if "---" in ln and "OPTIONS" in ln)
-    text = text.replace(head, head + "\n1  disableOutTime\n600  TmaxIC", 1)
+    text = text.replace(head, head + "\n1  disableOutTime", 1)
     path = folder / "table51_nine.dat"
     path.write_text(text)
     return path
