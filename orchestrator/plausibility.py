@@ -15,6 +15,7 @@ from functools import lru_cache
 
 from moorcosim.cases import Case
 from moorcosim.cases.plausibility import (
+    drift_warnings,
     environment_warnings,
     fairlead_warnings,
     step_warnings,
@@ -60,7 +61,8 @@ def line_warnings(case: Case) -> list[str]:
 
 def case_warnings(case: Case) -> list[str]:
     """Every plausibility warning of ``case``: current and wind, fairleads off the hull, the
-    step against the vessel's natural periods, the lines' discretisation. A check that
+    step against the vessel's natural periods, a table without drift in a sea, the lines'
+    discretisation. A check that
     cannot be made (a file the run would refuse) is skipped: the run reports the error."""
     out = environment_warnings(case)
     try:
@@ -69,6 +71,7 @@ def case_warnings(case: Case) -> list[str]:
         return out
     out += fairlead_warnings(case, vsetup.definition)
     out += step_warnings(case, vsetup.definition)
+    out += drift_warnings(case, vsetup.definition)
     try:
         out += line_warnings(case)
     except (MoorcosimError, OSError):

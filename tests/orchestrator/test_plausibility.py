@@ -323,3 +323,32 @@ def test_command_line_dt_and_duration_are_checked_together(tmp_path):
     with pytest.raises(InputError) as err:
         case_with_overrides(argparse.Namespace(case=str(case), dt=0.02))
     assert err.value.key == "--dt" and err.value.source == "command line"
+
+
+@pytest.mark.parametrize(("env", "warned"), [
+    ("wave_height = 2.0\nwave_period = 12.0", True),
+    ('wave_spectrum = "jonswap"\nHs = 3.0\nTp = 12.0', True),
+    ("wind_speed = 10.0", False),  # no sea: no drift force to miss
+])
+def test_a_table_without_drift_in_a_sea_is_named(tmp_path, env, warned):
+    """A table without mean drift coefficients (a WAMIT import without .8/.9) makes the
+    drift force zero; in a sea the case says so, naming the table and what it lacks."""
+    shipped = REPO / "src" / "moorcosim" / "data" / "vessels" / "esso_osaka_tables.nc"
+    with xr.open_dataset(shipped) as ds:
+        names = [n for n in ("drift_force_x", "drift_force_y", "drift_moment_z") if n in ds]
+        assert names == ["drift_force_x", "drift_force_y", "drift_moment_z"]
+        ds.load().drop_vars(names).to_netcdf(tmp_path / "no_drift.nc")
+    text = write_case(tmp_path, env=env).read_text()
+    path = tmp_path / "no_drift_case.toml"
+    path.write_text(text.replace('file = "esso_osaka"',
+                                 'file = "esso_osaka"\ntable_file = "no_drift.nc"', 1))
+    found = [w for w in case_warnings(load_case(path)) if "drift" in w]
+    if warned:
+        assert len(found) == 1, found
+        assert found[0].startswith("vessel.table_file: the table no_drift.nc has no mean "
+                                   "drift coefficients (drift_force_y, drift_moment_z")
+    else:
+        assert found == []
+    # the shipped table has them: no warning in the same sea
+    assert not [w for w in case_warnings(load_case(write_case(tmp_path, env=env)))
+                if "drift" in w]

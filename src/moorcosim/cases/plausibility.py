@@ -128,11 +128,47 @@ def _periods(table_file: str, vessel_file: str, stamp: tuple[float, float]
     return natural_periods(read_table_file(table_file), load_vessel(vessel_file))
 
 
+@lru_cache(maxsize=16)
+def _drift_available(table_file: str, stamp: float) -> bool:
+    """Whether ``table_file`` has mean drift coefficients: its dataset's ``drift_available``
+    (``read_tables`` sets it to 0 and the drift to zeros when sway or yaw drift is absent;
+    cached as ``_periods``)."""
+    from ..vessel.seakeeping import read_table_file
+
+    return bool(int(read_table_file(table_file).attrs.get("drift_available", 1)))
+
+
+def _table_of(case: Case, vessel: VesselDefinition) -> str:
+    """The table file a case's vessel uses ("" when it has none)."""
+    return case.vessel.table_file or (str(vessel.table_file) if vessel.table_file else "")
+
+
+def drift_warnings(case: Case, vessel: VesselDefinition) -> list[str]:
+    """A case with waves whose table has no mean drift coefficients (e.g. a WAMIT import
+    without its .8/.9 file, ``--wamit-drift none``): the drift force would be zero, which
+    the run would not otherwise say."""
+    env = case.environment
+    waves = env.Hs > 0.0 if env.irregular else env.wave_height > 0.0
+    table = _table_of(case, vessel)
+    if not (waves and table):
+        return []
+    try:
+        if _drift_available(table, Path(table).stat().st_mtime):
+            return []
+    except (MoorcosimError, OSError, ValueError, KeyError):
+        return []
+    key = "vessel.table_file" if case.vessel.table_file else "vessel.file"
+    return [f"{key}: the table {Path(table).name} has no mean drift coefficients "
+            "(drift_force_y, drift_moment_z; drift_available = 0): the wave drift force and "
+            "moment of this sea are zero; compute a table with drift (moorcosim tables), or "
+            "import one with it (WAMIT .8 or .9)"]
+
+
 def step_warnings(case: Case, vessel: VesselDefinition) -> list[str]:
     """The communication step against the vessel's shortest natural period
     (``STEPS_PER_PERIOD``); nothing when the vessel has no table file (no vertical motions)
     or the table cannot be read (the run reports that)."""
-    table = case.vessel.table_file or (str(vessel.table_file) if vessel.table_file else "")
+    table = _table_of(case, vessel)
     if not table:
         return []
     try:
