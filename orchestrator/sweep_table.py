@@ -1,7 +1,9 @@
 """The sweep's outputs: one table of per-case results (sweep.csv, sweep.nc), the index of
 the case folders (index.json, index.md) and the comparison plots (plots/).
 
-A row holds the case, its group, status and message, the environment it ran in, the swept
+A row holds the case, its group, status and message, its plausibility warnings (``warnings``:
+the case's summary.json list joined by " | ", empty when none; docs/cases.md), the
+environment it ran in, the swept
 axis values, wall time and real-time factor, the maximum offset (overall and after the ramp),
 the extremes of the motions (overall and after the ramp), and per line the maximum, mean and
 minimum fairlead tension and the maximum anchor tension. Numbers are copied from each case's
@@ -56,6 +58,7 @@ def case_columns(case) -> dict:
 def make_row(sc, folder: str, status: str, message: str, summary: dict, ran: bool) -> dict:
     """One table row from a case of the sweep and its summary.json."""
     row: dict = {"case": sc.name, "group": sc.group, "status": status, "message": message,
+                 "warnings": " | ".join(summary.get("warnings") or []),
                  "folder": folder, "ran": ran, **case_columns(sc.case),
                  **{k: v for k, v in sc.axes.items()}}
     for k in RUN_SCALARS:
@@ -92,7 +95,8 @@ def write_tables(out: Path, rows: list[dict], cases, axes: list[str]) -> list[Pa
     import xarray as xr
 
     lines = _line_names(rows, cases)
-    head = ["case", "group", "status", "message", "folder", "ran", *CASE_COLUMNS, *axes,
+    head = ["case", "group", "status", "message", "warnings", "folder", "ran", *CASE_COLUMNS,
+            *axes,
             *SCALARS, "max_tension_line",
             *[f"{m}_{e}{a}" for a in ("", "_after_ramp") for m in MOTION_EXTREMES
               for e in ("min", "max")]]
@@ -135,8 +139,8 @@ def write_index(out: Path, sweep, rows: list[dict], extra: dict) -> list[Path]:
         plots = sorted(p.name for p in (folder / "plots").glob("*.png")) \
             if (folder / "plots").is_dir() else []
         entries.append({"case": r["case"], "group": r["group"], "status": r["status"],
-                        "message": r["message"], "folder": r["folder"],
-                        "summary": f"{r['folder']}/summary.json",
+                        "message": r["message"], "warnings": r.get("warnings", ""),
+                        "folder": r["folder"], "summary": f"{r['folder']}/summary.json",
                         "timeseries": f"{r['folder']}/timeseries.nc", "plots": plots,
                         "wall_time_s": r.get("wall_time_s"), "ran": r["ran"]})
     counts: dict[str, int] = {}
@@ -161,7 +165,8 @@ def write_index(out: Path, sweep, rows: list[dict], extra: dict) -> list[Path]:
         wall = r.get("wall_time_s", math.nan)
         md.append(f"| [{r['case']}]({r['folder']}/) | {r['group']} | {r['status']} | "
                   f"{_fmt(tmax / 1e3)} | {_fmt(off)} | {_fmt(turret)} | {_fmt(wall)} | "
-                  f"{str(r['message']).replace('|', '/')} |")
+                  f"{str(r['message']).replace('|', '/')}"
+                  + (" (warnings: see summary.json)" if r.get("warnings") else "") + " |")
     pm = out / "index.md"
     pm.write_text("\n".join(md) + "\n")
     return [pj, pm]

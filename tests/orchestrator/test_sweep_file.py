@@ -195,3 +195,33 @@ def test_command_line_lists_the_cases_and_rejects_bad_files(tmp_path, capsys):
     assert main(["sweep", str(bad), "--dry-run"]) == 2
     assert "environment.wind" in capsys.readouterr().err
     assert main(["sweep", str(p), "--dry-run", "--set", "novalue"]) == 2
+
+
+def test_a_cases_warnings_reach_the_sweep_table_and_index(tmp_path):
+    """The plausibility warnings of a case (its summary.json ``warnings``) are a column of
+    sweep.csv / sweep.nc and a field of index.json, so that a sweep does not hide them."""
+    from types import SimpleNamespace
+
+    import pandas as pd
+    import xarray as xr
+
+    from moorcosim_orchestrator.sweep_table import make_row, write_index, write_tables
+
+    case = load_case(write_case(tmp_path))
+    cases = [SimpleNamespace(name=n, group="g", case=case, axes={}) for n in ("a", "b")]
+    warned = {"warnings": ["environment.current_speed: above 5 m/s", "simulation.dt: long"]}
+    rows = [make_row(cases[0], "a", "completed", "done", warned, ran=True),
+            make_row(cases[1], "b", "completed", "done", {"warnings": []}, ran=True)]
+    out = tmp_path / "sweep"
+    out.mkdir()
+    write_tables(out, rows, cases, [])
+    df = pd.read_csv(out / "sweep.csv", keep_default_na=False)
+    assert list(df["warnings"]) == [
+        "environment.current_speed: above 5 m/s | simulation.dt: long", ""]
+    with xr.open_dataset(out / "sweep.nc") as ds:
+        assert str(ds["warnings"].values[0]).startswith("environment.current_speed")
+    sweep = SimpleNamespace(name="s", description="", path="s.toml", mode="inprocess")
+    write_index(out, sweep, rows, {})
+    entries = json.loads((out / "index.json").read_text())["cases"]
+    assert [bool(e["warnings"]) for e in entries] == [True, False]
+    assert "(warnings: see summary.json)" in (out / "index.md").read_text()
