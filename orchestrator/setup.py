@@ -15,8 +15,10 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from moorcosim.cases import Case
+from moorcosim.errors import InputError
 from moorcosim.mooring.interface import PARAMETERS
-from moorcosim.mooring.linefile import line_from_dict
+from moorcosim.mooring.linefile import line_from_dict, line_to_dict
+from moorcosim.mooring.moordyn_file import is_moordyn_text, parse_moordyn, select_line
 from moorcosim.schema import parse_text, read_text_file
 from moorcosim.vessel.definition import VesselDefinition, load_vessel
 from moorcosim.vessel.environment import Environment
@@ -65,6 +67,24 @@ class LineSetup:
                               fairlead=tuple(float(c) for c in fairlead))
 
 
+def _line_data(text: str, spec, field: str) -> dict:
+    """A case line's file as our line dict: a line file as parsed, or from a MoorDyn input
+    file the anchor-to-fairlead path holding its line ``moordyn_line`` (default 1;
+    docs/mooring.md 11), as ``moorcosim import-moordyn`` would write it."""
+    if is_moordyn_text(text):
+        for key in ("bearing_deg", "pretension"):
+            if getattr(spec, key) is not None:
+                raise InputError(field.replace(".file", f".{key}"), getattr(spec, key),
+                                 "not with a MoorDyn input file: its anchor point is the "
+                                 "file's (leave bearing_deg and pretension out)")
+        system = parse_moordyn(text, spec.file)
+        return line_to_dict(select_line(system, spec.moordyn_line or 1))
+    if spec.moordyn_line is not None:
+        raise InputError(field.replace(".file", ".moordyn_line"), spec.moordyn_line,
+                         f"only for a MoorDyn input file; {spec.file} is a line file")
+    return parse_text(text, spec.file)
+
+
 def prepare(case: Case) -> tuple[VesselSetup, list[LineSetup]]:
     """The vessel's and the lines' set-up of a case. A damaged line (``damaged = true``) is
     left out altogether: no line, and no fairlead on the vessel (docs/design.md 2)."""
@@ -83,8 +103,7 @@ def prepare(case: Case) -> tuple[VesselSetup, list[LineSetup]]:
     lines = []
     for spec in case.intact_lines:
         field = f"lines[{case.lines.index(spec) + 1}].file"  # the case file's numbering
-        data = parse_text(read_text_file(spec.file, field), spec.file)
-        data = copy.deepcopy(data)
+        data = copy.deepcopy(_line_data(read_text_file(spec.file, field), spec, field))
         data.pop("fairlead", None)
         if spec.bearing_deg is not None or spec.pretension is not None:
             pre = data.setdefault("pretension", {})

@@ -48,6 +48,8 @@ fairlead = [160.0, 0.0, -22.05]   # hull coordinates: x from midship (+ forward)
 bearing_deg = 0.0                 # direction fairlead -> anchor at t = 0 (earth), overrides
                                   # the line file's [pretension] bearing
 pretension = 23000.0              # optional: the line file's [pretension] horizontal, N
+# file = "system.dat" with moordyn_line = 2: line 2's path of a MoorDyn input file (its
+# anchor; then no bearing_deg or pretension; docs/cases.md)
 damaged = false                   # true: the line is absent from the start (the steady
                                   # damaged condition; it is not built at all)
 
@@ -165,6 +167,7 @@ class LineSpec:
     bearing_deg: float | None = None
     pretension: float | None = None
     damaged: bool = False  # absent from the start: not built (docs/design.md 2)
+    moordyn_line: int | None = None  # with a MoorDyn input file: the line of it (default 1)
 
 
 @dataclass(frozen=True)
@@ -260,7 +263,7 @@ _ENV = {"wave_height", "wave_lambda_over_L", "wave_period", "wave_dir_deg", "win
         "wave_components", "spreading_s", "wind_spectrum", "wind_seed"}
 _SIM = {"duration", "dt", "line_dt", "coupling", "output_interval", "shape_interval",
         "lines_2d", "line_dt_comm", "line_tolerance"}
-_LINE = {"name", "file", "fairlead", "bearing_deg", "pretension", "damaged"}
+_LINE = {"name", "file", "fairlead", "bearing_deg", "pretension", "damaged", "moordyn_line"}
 _EVENT = {"kind", "line", "time"}
 
 
@@ -450,7 +453,8 @@ def _line_specs(r: FieldReader, data: dict, base: Path) -> list[LineSpec]:
             fairlead_hull=fairlead,
             bearing_deg=_angle(r, ln, "bearing_deg", p, default=None),
             pretension=r.number(ln, "pretension", p, default=None, positive=True),
-            damaged=r.boolean(ln, "damaged", p, False)))
+            damaged=r.boolean(ln, "damaged", p, False),
+            moordyn_line=r.integer(ln, "moordyn_line", p, default=None, minimum=1)))
     return lines
 
 
