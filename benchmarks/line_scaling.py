@@ -6,9 +6,12 @@ one line each, and 1, 3 and 9 lines of 80 elements stepped side by side (one
 fairlead motion of thesis 4.4.1, fixed dt = 0.01 s, ``--duration`` s (default 200) after a
 first step outside the timing. Prints the microseconds per simulated second of each and the
 exponents p fitted to cost ~ n^p by least squares in log-log (elements; lines), which a
-linear cost puts at 1. A step also has a cost independent of the elements (the Python call,
-numba's dispatch of the kernel's arrays, the per-step set-up): it pulls the elements'
-exponent below 1 at small counts, so the exponent of the cost above that of a 2-element
+linear cost puts at 1. Timed in this thread's CPU time (``time.thread_time``), so that
+the other jobs of a shared machine are not counted (a core shared with another process
+still slows every configuration alike). A step also has a cost independent of the
+elements (the Python call, numba's dispatch of the kernel's arrays, the per-step set-up):
+it pulls the elements' exponent below 1 at small counts, so the exponent of the cost above
+that of a 2-element
 line (which is nearly all of it) is printed too. Last line: ``elements_exponent=<p>
 elements_exponent_above_fixed=<p> lines_exponent=<p> us_per_simulated_s_80=<one line of 80
 elements> fixed_us_per_step=<the 2-element line's cost per step>``.
@@ -56,11 +59,11 @@ def cost(elements: int, n_lines: int, duration: float, repeat: int) -> float:
         vel = np.array([mot.velocity(k * DT) for k in range(n + 1)])
         for ln in lines:
             ln.step(0.0, DT, pos[0], vel[0])
-        t0 = time.perf_counter()
+        t0 = time.thread_time()  # CPU time: a shared machine's other jobs do not count
         for k in range(1, n + 1):
             for ln in lines:
                 ln.step(k * DT, DT, pos[k], vel[k])
-        best = min(best, (time.perf_counter() - t0) / (n * DT) * 1e6)
+        best = min(best, (time.thread_time() - t0) / (n * DT) * 1e6)
     return best
 
 
