@@ -540,9 +540,28 @@ def over_cases(cases: tuple, one: Callable[[object], tuple[str, bool]], head: st
     return value, None if missing else True
 
 
+def thesis_cases(one: Callable[[object], tuple[str, bool]], head: str
+                 ) -> tuple[str, bool | None]:
+    """A Chapter-3 comparison judged over the cases the thesis compares (``CH3_COMPARED``;
+    :func:`over_cases`), with our earlier case 2 (lambda/L 0.5, which the thesis does not
+    show) reported beside it, outside the verdict."""
+    value, verdict = over_cases(CH3_COMPARED, one, head)
+    try:
+        text, holds = one(2)
+        value += (f"; beside them case 2 (not in the thesis's comparisons): {text}"
+                  + ("" if holds else " (no)"))
+    except Missing:
+        value += "; case 2 not run yet"
+    return value, verdict
+
+
+CH3_COMPARED = (18, 22, 26, 30)
+"""The Chapter-3 cases whose figures (3.8-3.54) the thesis compares (lambda/L 1, current from
+30 deg): a 3.6 statement is judged over these."""
+
+
 def chapter3_rows() -> list[Row]:
     rows = []
-    cmp_cases = (18, 22, 26, 30)
 
     def excursion(at: str) -> Callable[[Runs], tuple[str, bool | None]]:
         def judge(r: Runs) -> tuple[str, bool | None]:
@@ -550,13 +569,13 @@ def chapter3_rows() -> list[Row]:
                 e = {c: r.offset(f"{c}-{n}", at) for c in CH3_CONFIGS}
                 return (f"{n}: " + "/".join(f"{e[c]:.0f}" for c in CH3_CONFIGS),
                         e["SL"] > e["DL"] > max(e["SP"], e["SM"]))
-            return over_cases((2, *cmp_cases), one, "cases; SL/DL/SP/SM (m): ")
+            return thesis_cases(one, "cases; SL/DL/SP/SM (m): ")
         return judge
 
     rows.append(Row("3-excursion-G", "SL moves far, DL less than SL, SP and SM stay near "
                     "their position", "2041-2044",
-                    "max offset of G after the ramp: SL > DL > max(SP, SM), in cases 2, 18, "
-                    "22, 26, 30", "findings-ch3-offsets.png", excursion("G")))
+                    "max offset of G after the ramp: SL > DL > max(SP, SM), in cases 18, 22, "
+                    "26, 30 (case 2 beside)", "findings-ch3-offsets.png", excursion("G")))
     rows.append(Row("3-excursion-turret", "the same, read at the turret/fairlead point",
                     "2041-2044", "max offset of the turret point (centroid of the fairleads) "
                     "after the ramp, same ordering", "findings-ch3-offsets.png",
@@ -566,12 +585,12 @@ def chapter3_rows() -> list[Row]:
         def one(n: int) -> tuple[str, bool]:
             sm, sp = r.line_max(f"SM-{n}").max(), r.line_max(f"SP-{n}").max()
             return f"{n}: {_mn(sm)}/{_mn(sp)}", sm > sp
-        return over_cases((2, *cmp_cases), one, "cases; SM/SP (MN): ")
+        return thesis_cases(one, "cases; SM/SP (MN): ")
 
     rows.append(Row("3-tension", "Spread-mooring (SM) lines carry more tension than turret "
                     "(SP) lines with lateral loads", "1989, 2044",
-                    "largest max fairlead tension after the ramp, SM > SP, in cases 2, 18, "
-                    "22, 26, 30 (current from 30 deg)", "findings-ch3-spread-turret.png",
+                    "largest max fairlead tension after the ramp, SM > SP, in cases 18, 22, "
+                    "26, 30 (current from 30 deg; case 2 beside)", "findings-ch3-spread-turret.png",
                     tension))
 
     def lateral_more(r: Runs) -> tuple[str, bool]:
@@ -590,11 +609,12 @@ def chapter3_rows() -> list[Row]:
         def one(n: int) -> tuple[str, bool]:
             sm, sp = r.mean_abs(f"SM-{n}", "Y_mooring"), r.mean_abs(f"SP-{n}", "Y_mooring")
             return f"{n}: {_kn(sm)}/{_kn(sp)}", sm > sp
-        return over_cases((2, *cmp_cases), one, "cases; SM/SP (kN): ")
+        return thesis_cases(one, "cases; SM/SP (kN): ")
 
     rows.append(Row("3-lateral-force", "With lateral loads the spread-moored vessel's mooring "
                     "takes a larger lateral force (Y_T) than the turret's", "1987, 2044",
-                    "mean abs Y_mooring after the ramp, SM > SP, cases 2, 18, 22, 26, 30",
+                    "mean abs Y_mooring after the ramp, SM > SP, cases 18, 22, 26, 30 (case 2 "
+                    "beside)",
                     "findings-ch3-spread-turret.png, findings-sp-sm-lateral.png",
                     lateral_force))
 
@@ -603,11 +623,12 @@ def chapter3_rows() -> list[Row]:
             sp = math.degrees(r.mean_abs(f"SP-{n}", "yaw"))
             sm = math.degrees(r.mean_abs(f"SM-{n}", "yaw"))
             return f"{n}: {sp:.0f}/{sm:.0f}", sp > sm
-        return over_cases((2, *cmp_cases), one, "cases; SP/SM (deg): ")
+        return thesis_cases(one, "cases; SP/SM (deg): ")
 
     rows.append(Row("3-turns", "The turret-moored vessel turns with the loads; the "
                     "spread-moored one cannot", "1987, 2043", "mean abs yaw after the ramp, "
-                    "SP > SM, cases 2, 18, 22, 26, 30", "findings-ch3-offsets.png", turns))
+                    "SP > SM, cases 18, 22, 26, 30 (case 2 beside)", "findings-ch3-offsets.png",
+                    turns))
 
     def roll(r: Runs) -> tuple[str, bool]:
         a, b = r.max_abs("SM-17", "roll"), r.max_abs("SM-21", "roll")
