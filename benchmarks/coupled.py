@@ -4,7 +4,7 @@ Runs ``cases/chapter5/5-1B.toml`` (17 100 s including the 5 500 s ramp, dt = 0.0
 lines of Table 5.1, the vessel with its NSM tables) three times: as the co-simulation of one
 Vessel.fmu and nine MooringLine.fmu through fmpy (``moorcosim run``), every unit at 0.01 s;
 the same co-simulation in the multi-rate mode (the vessel at dt = 0.01 s, the lines every
-``--line-dt-comm`` s, default 0.1, with the automatic internal step ``line_dt = 0``); and the
+``--line-dt-comm`` s, default 0.05, with the automatic internal step ``line_dt = 0``); and the
 all-0.01-s case with the same model objects called in process. Prints the machine, the wall
 times, the real-time factors, the share of the co-simulation's time spent in FMI (the
 co-simulation's wall time minus the in-process run's, over the co-simulation's: the models
@@ -69,7 +69,7 @@ def tension_differences(ref: dict, other: dict) -> dict[str, tuple[float, float]
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--line-dt-comm", type=float, nargs="+", default=[0.1],
+    ap.add_argument("--line-dt-comm", type=float, nargs="+", default=[0.05],
                     help="the lines' communication step of the multi-rate run, s (several: "
                          "one multi-rate run each; the last line reports the first)")
     ap.add_argument("--line-tolerance", type=float, default=None,
