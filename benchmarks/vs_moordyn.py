@@ -16,7 +16,8 @@
    driven every 0.1 s with the recorded positions and their mean velocities (as
    ``tests/mooring/test_moordyn_c.py``): its real-time factor for the nine lines alone.
 4. Our real-time factor: the whole coupled 5-1B through the FMUs in the multi-rate mode
-   (``run_case``, the full case unless ``--duration``), or the figure given by ``--our-rtf``
+   (lines every ``--line-dt-comm`` s, default 0.05, automatic step; ``run_case``, the full
+   case unless ``--duration``), or the figure given by ``--our-rtf``
    (e.g. ``multirate_rtf`` of ``benchmarks/coupled.py``).
 
 Prints the machine, the steps tried, both real-time factors and the peak resident memory of
@@ -52,7 +53,7 @@ from moorcosim_orchestrator.run import build_units, run_case  # noqa: E402
 from moorcosim_orchestrator.setup import prepare  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
-COMM = 0.1  # s: the lines' communication step, ours and MoorDyn's driving step
+COMM = 0.1  # s: MoorDyn's driving step, and the fairlead motion recorded from our run
 STEPS = (0.01, 0.005, 0.002, 0.001, 0.0005)
 
 
@@ -136,6 +137,9 @@ def main() -> None:
     ap.add_argument("--trial", type=float, default=60.0)
     ap.add_argument("--our-rtf", type=float, help="our coupled real-time factor (skip our run)")
     ap.add_argument("--duration", type=float, help="shorten our coupled run")
+    ap.add_argument("--line-dt-comm", type=float, default=0.05,
+                    help="our coupled run's line communication step (default 0.05 s: every "
+                         "line's maximum within 0.35 %%, benchmarks/README.md)")
     args = ap.parse_args()
     case = load_case(args.case)
     multi = case.with_simulation(line_dt=0.0, line_dt_comm=COMM)
@@ -167,14 +171,16 @@ def main() -> None:
         print(f"ours (given): real-time factor {ours:.1f}")
     else:
         prepare_fmus()
-        c = multi.with_simulation(duration=args.duration) if args.duration else multi
+        ours_case = case.with_simulation(line_dt=0.0, line_dt_comm=args.line_dt_comm)
+        c = ours_case.with_simulation(duration=args.duration) if args.duration else ours_case
         with tempfile.TemporaryDirectory() as tmp:
             r = run_case(c, Path(tmp) / "run", mode="fmu", progress=False)
         if r.status != "completed":
             raise SystemExit(f"our run {r.status}: {r.message}")
         ours = r.summary["real_time_factor"]
-        print(f"ours: the whole 5-1B through the FMUs, multi-rate, {c.simulation.duration:g} s: "
-              f"real-time factor {ours:.1f}")
+        print(f"ours: the whole 5-1B through the FMUs, multi-rate (lines every "
+              f"{args.line_dt_comm} s), {c.simulation.duration:g} s: real-time factor "
+              f"{ours:.1f}")
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     print(f"peak RSS of this process: {rss:.0f} MB")
     print(f"ratio_vs_moordyn={ours / md_rtf:.2f} our_rtf={ours:.1f} moordyn_rtf={md_rtf:.1f} "
