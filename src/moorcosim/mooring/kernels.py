@@ -800,12 +800,19 @@ def advance(nsub, h, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1
     fstate[FS.time] = t0 + nsub * h
     fstate[FS.h_min] = h
     fstate[FS.n_steps] = nsub
+    _finish_step(vel, X, T, node, elem, params, istate, fstate, out, extra, max_it)
+    return STATUS_OK
+
+
+@njit(**INLINE)
+def _finish_step(vel, X, T, node, elem, params, istate, fstate, out, extra, max_it):
+    """The end of a communication step that converged (``advance``, ``advance_auto``): the
+    status, Newton's largest iteration count, and the outputs at the step's end."""
     istate[extra + IS.status] = STATUS_OK
     istate[extra + IS.last_iter] = max_it
     outputs(vel, X, T, node, elem, params, istate, fstate, out)
     out[OUT.iterations] = max_it
     out[OUT.residual] = fstate[FS.residual]
-    return STATUS_OK
 
 
 @njit(**INLINE)
@@ -1094,11 +1101,7 @@ def advance_auto(dt, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1
     fstate[FS.calm] = calm
     fstate[FS.h_min] = h_min
     fstate[FS.n_steps] = count
-    istate[extra + IS.status] = STATUS_OK
-    istate[extra + IS.last_iter] = max_it
-    outputs(vel, X, T, node, elem, params, istate, fstate, out)
-    out[OUT.iterations] = max_it
-    out[OUT.residual] = fstate[FS.residual]
+    _finish_step(vel, X, T, node, elem, params, istate, fstate, out, extra, max_it)
     return STATUS_OK
 
 
