@@ -117,25 +117,23 @@ def natural_periods(ds, vessel: VesselDefinition) -> dict[str, float]:
     return out
 
 
+@lru_cache(maxsize=4)
+def _table(table_file: str, stamp: float):
+    """A table file's dataset, read once for the checks below (cached: ``cases --check``
+    reads one table for many cases; ``stamp``, its mtime, renews it when it changes)."""
+    from ..vessel.seakeeping import read_table_file
+
+    return read_table_file(table_file)
+
+
 @lru_cache(maxsize=16)
 def _periods(table_file: str, vessel_file: str, stamp: tuple[float, float]
              ) -> dict[str, float]:
-    """``natural_periods`` of a table file and vessel file (cached: ``cases --check`` reads
-    one table for many cases; ``stamp``, the files' mtimes, renews it when one changes)."""
+    """``natural_periods`` of a table file and vessel file (cached as ``_table``; ``stamp``,
+    the files' mtimes)."""
     from ..vessel.definition import load_vessel
-    from ..vessel.seakeeping import read_table_file
 
-    return natural_periods(read_table_file(table_file), load_vessel(vessel_file))
-
-
-@lru_cache(maxsize=16)
-def _drift_available(table_file: str, stamp: float) -> bool:
-    """Whether ``table_file`` has mean drift coefficients: its dataset's ``drift_available``
-    (``read_tables`` sets it to 0 and the drift to zeros when sway or yaw drift is absent;
-    cached as ``_periods``)."""
-    from ..vessel.seakeeping import read_table_file
-
-    return bool(int(read_table_file(table_file).attrs.get("drift_available", 1)))
+    return natural_periods(_table(table_file, stamp[0]), load_vessel(vessel_file))
 
 
 def _table_of(case: Case, vessel: VesselDefinition) -> str:
@@ -153,7 +151,8 @@ def drift_warnings(case: Case, vessel: VesselDefinition) -> list[str]:
     if not (waves and table):
         return []
     try:
-        if _drift_available(table, Path(table).stat().st_mtime):
+        # read_tables sets drift_available = 0 (and zero drift) when sway or yaw drift is absent
+        if int(_table(table, Path(table).stat().st_mtime).attrs.get("drift_available", 1)):
             return []
     except (MoorcosimError, OSError, ValueError, KeyError):
         return []
