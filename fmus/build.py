@@ -370,8 +370,11 @@ def build_fmus(out_dir: Path, models: list[str] | None = None, runtime: str = "m
 
 
 WARM_UP = """import sys
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 simulate_fmu(sys.argv[1], stop_time=0.02, step_size=0.01)
+names = {v.name for v in read_model_description(sys.argv[1]).modelVariables}
+if "dt_internal" in names:  # the line's other kernel: the fixed step (default: automatic)
+    simulate_fmu(sys.argv[1], stop_time=0.02, step_size=0.01, start_values={"dt_internal": 0.01})
 """
 """Run by ``precompile`` in a fresh interpreter that imports nothing of moorcosim itself: the
 FMU's bundled copy compiles, into the per-user cache of its bundle (docs/fmus.md)."""

@@ -461,7 +461,7 @@ def test_the_fmi_state_machine_is_enforced_and_a_refusal_changes_nothing(fmu_pat
     assert _call_status(f.setReal, [vr["dt_internal"]], [0.001]) == "ERROR"
     assert _call_status(f.setBoolean, [vr["planar"]], [True]) == "ERROR"
     assert _call_status(f.setString, [vr["line_file"]], [""]) == "ERROR"
-    assert f.getReal([vr["dt_internal"]]) == [0.01]
+    assert f.getReal([vr["dt_internal"]]) == [0.0]  # the declared default: automatic
     assert f.getBoolean([vr["planar"]]) == [False]
     ml = MooringLine(load_line(TABLE41))
     mot = circular(ml)

@@ -122,6 +122,27 @@ def test_automatic_step_at_rest_stays_at_rest_with_large_steps():
     assert ml.outputs["internal_step_min"] >= 0.1  # grown from 0.01 s
 
 
+def test_automatic_step_is_the_same_for_steps_given_in_float_seconds_or_nanoseconds():
+    """A host that keeps time in integer nanoseconds (OSP's libcosim) hands the FMU steps
+    such as 0.03 - 0.02 = 0.009999999999999998 where fmpy hands 0.01; the automatic step
+    splits dt into dt / 2^k, so it puts dt on the nanosecond grid first (line._on_ns_grid):
+    both runs must be bit-identical."""
+    d = line_dict("table41_single")
+    a, b = (MooringLine(line_from_dict(d), dt_internal=0.0) for _ in range(2))
+    mot = CircularMotion(np.array(a.definition.fairlead), math.pi)
+    ns = 10_000_000
+    odd = 0
+    for k in range(300):
+        t = k * 0.01
+        a.step(a.time, 0.01, mot.position(t), mot.velocity(t))
+        t0, t1 = k * ns / 1e9, (k + 1) * ns / 1e9
+        odd += (t1 - t0) != 0.01
+        b.step(t0, t1 - t0, mot.position(t), mot.velocity(t))  # the same input, another dt
+    assert odd > 50  # the nanosecond host's steps really differ from 0.01 in the last bits
+    assert np.array_equal(a.tensions, b.tensions)
+    assert np.array_equal(a.positions, b.positions)
+
+
 def test_fixed_step_reports_its_internal_steps():
     ml = MooringLine(line_from_dict(line_dict("table41_single")), dt_internal=0.01)
     ml.step(0.0, 0.05, np.array(ml.definition.fairlead), np.zeros(3))

@@ -274,7 +274,7 @@ def test_planar_mode_changes_nothing_for_in_plane_motion():
 
 # ----------------------------------------------------------------------------- errors
 def test_bad_step_arguments_raise_clear_errors():
-    ml = MooringLine(line_from_dict(line_dict("table41_single")))
+    ml = MooringLine(line_from_dict(line_dict("table41_single")), dt_internal=DT)
     p = np.array(ml.definition.fairlead)
     with pytest.raises(InputError, match="fairlead"):
         ml.step(0.0, DT, [np.nan, 0.0, -22.05], [0, 0, 0])
@@ -289,6 +289,10 @@ def test_bad_step_arguments_raise_clear_errors():
     assert ml.time == 0.0  # nothing was stepped
     ml.step(0.0, DT, p, [0, 0, 0])
     assert ml.time == pytest.approx(DT)
+    auto = MooringLine(line_from_dict(line_dict("table41_single")))  # default: automatic
+    assert auto.automatic
+    auto.step(0.0, 0.015, p, [0, 0, 0])  # any step (test_auto_step.py has its refusals)
+    assert auto.time == pytest.approx(0.015)
 
 
 def test_non_convergence_raises_and_keeps_the_last_good_state():

@@ -276,15 +276,26 @@ def _vec3(value, buffer: np.ndarray) -> np.ndarray:
     return buffer
 
 
+def _on_ns_grid(dt: float) -> float:
+    """dt as the nearest whole number of nanoseconds divided by 1e9, when it is one up to
+    rounding: the automatic step splits dt into dt / 2^k, so hosts that give the same step
+    as float seconds (fmpy) or integer nanoseconds (OSP's libcosim) get bit-identical
+    internal steps (docs/mooring.md 5). Other steps are returned as they are."""
+    q = round(dt * 1e9)
+    snapped = q / 1e9
+    return snapped if q > 0 and abs(snapped - dt) <= 1e-12 * dt else dt
+
+
 class MooringLine:
     """A 3-D lumped-mass mooring line (thesis chapters 3 and 4).
 
     Parameters
     ----------
     line : the validated line definition (``load_line``); its fairlead is the initial position.
-    dt_internal : internal time step h (s); ``step`` may be called with any multiple of it.
-        0: automatic, each call's dt is split into steps dt / 2^k chosen by a local error
-        estimate of the top tension (``kernels.advance_auto``, docs/mooring.md 5).
+    dt_internal : 0 (the default): automatic, each call's dt is split into steps dt / 2^k
+        chosen by a local error estimate of the top tension (``kernels.advance_auto``,
+        docs/mooring.md 5); > 0: that fixed internal step h (s), and ``step`` may be called
+        with any multiple of it (the thesis: 0.01).
     tolerance_tension : the automatic step's bound on that estimate, relative to the tension.
     current_speed, current_dir : surface current (m/s) and the direction it comes FROM (rad,
         earth frame, counter-clockwise from x0); the speed ramps in over ``ramp_time``.
@@ -293,7 +304,7 @@ class MooringLine:
     start_time : the time of the initial state (s).
     """
 
-    def __init__(self, line: LineDefinition, *, dt_internal: float = 0.01,
+    def __init__(self, line: LineDefinition, *, dt_internal: float = 0.0,
                  tolerance_tension: float = 1e-2, current_speed: float = 0.0,
                  current_dir: float = 0.0, ramp_time: float = 0.0,
                  planar: bool = False, start_time: float = 0.0) -> None:
@@ -390,6 +401,7 @@ class MooringLine:
         pos = _vec3(fairlead_position, self._pos)
         vel = self._zero if fairlead_velocity is None else _vec3(fairlead_velocity, self._vel)
         if self.automatic:
+            dt = _on_ns_grid(dt)
             status = K.advance_auto(dt, pos, vel, self._X, self._T, self._node, self._elem,
                                     self._params, self._istate, self._fstate, self._W3,
                                     self._W1, self._Bm, self._pf, self._out, self._Tsave,
