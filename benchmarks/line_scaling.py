@@ -2,21 +2,24 @@
 
 The Table 4.1 single line (1595 m of chain) meshed with 20, 40, 80, 160 and 320 elements,
 one line each, and 1, 3 and 9 lines of 80 elements stepped side by side (one
-``MooringLine.step`` call per line and step, as the master makes), all under the circular
-fairlead motion of thesis 4.4.1, fixed dt = 0.01 s, ``--duration`` s (default 200) after a
-first step outside the timing. Prints the microseconds per simulated second of each and the
+``MooringLine.step`` call per line and communication step, as the master makes), all under
+the circular fairlead motion of thesis 4.4.1, fixed internal step dt = 0.01 s, communication
+step ``--comm`` (default 0.1 s, the line FMU's setting in the issue "Speed"; each call takes
+comm / dt internal steps in one kernel call), ``--duration`` s (default 200) after a first
+step outside the timing. Prints the microseconds per simulated second of each and the
 exponents p fitted to cost ~ n^p by least squares in log-log (elements; lines), which a
-linear cost puts at 1. Timed in this thread's CPU time (``time.thread_time``), so that
-the other jobs of a shared machine are not counted (a core shared with another process
-still slows every configuration alike). A step also has a cost independent of the
-elements (the Python call, numba's dispatch of the kernel's arrays, the per-step set-up):
-it pulls the elements' exponent below 1 at small counts, so the exponent of the cost above
-that of a 2-element
-line (which is nearly all of it) is printed too. Last line: ``elements_exponent=<p>
-elements_exponent_above_fixed=<p> lines_exponent=<p> us_per_simulated_s_80=<one line of 80
-elements> fixed_us_per_step=<the 2-element line's cost per step>``.
+linear cost puts at 1. Timed in this thread's CPU time (``time.thread_time``), so that the
+other jobs of a shared machine are not counted (a core shared with another process still
+slows every configuration alike). A step also has a cost independent of the elements (per
+internal step the kernel's set-up; per call the Python call and numba's dispatch): it pulls
+the elements' exponent below 1 at small counts, so the exponent of the cost above that of a
+2-element line is printed too, and the elements' exponent with one call per internal step
+(``--comm`` = dt, where the per-call cost counts at every step). Last line:
+``elements_exponent=<p> elements_exponent_above_fixed=<p> lines_exponent=<p>
+us_per_simulated_s_80=<one line of 80 elements> fixed_us_per_step=<the 2-element line's cost
+per internal step> elements_exponent_call_every_step=<p at comm = dt>``.
 
-    .venv/bin/python benchmarks/line_scaling.py [--duration S] [--repeat N]
+    .venv/bin/python benchmarks/line_scaling.py [--duration S] [--repeat N] [--comm S]
 """
 
 from __future__ import annotations
@@ -47,23 +50,24 @@ def line_dict(elements: int) -> dict:
     return d
 
 
-def cost(elements: int, n_lines: int, duration: float, repeat: int) -> float:
-    """Best microseconds per simulated second of ``n_lines`` lines of ``elements``."""
+def cost(elements: int, n_lines: int, duration: float, repeat: int, comm: float) -> float:
+    """Best microseconds per simulated second of ``n_lines`` lines of ``elements``, called
+    every ``comm`` s."""
     d = line_dict(elements)
-    n = int(round(duration / DT))
+    n = int(round(duration / comm))
     best = math.inf
     for _ in range(repeat):
         lines = [MooringLine(line_from_dict(d), dt_internal=DT) for _ in range(n_lines)]
         mot = CircularMotion(np.array(lines[0].definition.fairlead), math.pi)
-        pos = np.array([mot.position(k * DT) for k in range(n + 1)])
-        vel = np.array([mot.velocity(k * DT) for k in range(n + 1)])
+        pos = np.array([mot.position(k * comm) for k in range(n + 1)])
+        vel = np.array([mot.velocity(k * comm) for k in range(n + 1)])
         for ln in lines:
-            ln.step(0.0, DT, pos[0], vel[0])
+            ln.step(0.0, comm, pos[0], vel[0])
         t0 = time.thread_time()  # CPU time: a shared machine's other jobs do not count
         for k in range(1, n + 1):
             for ln in lines:
-                ln.step(k * DT, DT, pos[k], vel[k])
-        best = min(best, (time.thread_time() - t0) / (n * DT) * 1e6)
+                ln.step(k * comm, comm, pos[k], vel[k])
+        best = min(best, (time.thread_time() - t0) / (n * comm) * 1e6)
     return best
 
 
@@ -75,33 +79,40 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--duration", type=float, default=200.0)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--comm", type=float, default=0.1,
+                    help="communication step, s (a multiple of 0.01; default 0.1)")
     args = ap.parse_args()
+    comm, dur, rep = args.comm, args.duration, args.repeat
     print(f"machine: {machine()}")
-    print(f"Table 4.1 line, circular motion, dt = {DT} s, {args.duration:g} s, best of "
-          f"{args.repeat}")
+    print(f"Table 4.1 line, circular motion, dt = {DT} s, called every {comm:g} s, "
+          f"{dur:g} s, best of {rep}")
     elements = [20, 40, 80, 160, 320]
-    c2 = cost(2, 1, args.duration, args.repeat)
-    print(f"  1 line,   2 elements: {c2:8.0f} us per simulated s (the cost per step that "
-          f"does not grow with the elements: {c2 * DT:.1f} us)", flush=True)
+    c2 = cost(2, 1, dur, rep, comm)
+    print(f"  1 line,   2 elements: {c2:8.0f} us per simulated s (the cost per internal step "
+          f"that does not grow with the elements: {c2 * DT:.2f} us)", flush=True)
     ce = []
     for ne in elements:
-        ce.append(cost(ne, 1, args.duration, args.repeat))
+        ce.append(cost(ne, 1, dur, rep, comm))
         print(f"  1 line, {ne:3d} elements: {ce[-1]:8.0f} us per simulated s "
               f"({ce[-1] / ne:.1f} per element)", flush=True)
     counts = [1, 3, 9]
     cl = []
     for nl in counts:
-        cl.append(cost(80, nl, args.duration, args.repeat))
+        cl.append(cost(80, nl, dur, rep, comm))
         print(f"  {nl} lines of 80 elements: {cl[-1]:8.0f} us per simulated s "
               f"({cl[-1] / nl:.0f} per line)", flush=True)
     pe, pl = exponent(elements, ce), exponent(counts, cl)
     above = [c - c2 for c in ce]
     pa = exponent([ne - 2 for ne in elements], above) if min(above) > 0 else math.nan
-    print(f"fitted exponents: elements {pe:.3f} (above the 2-element line's cost {pa:.3f}), "
-          f"lines {pl:.3f} (linear: 1)")
+    every = [cost(ne, 1, dur, rep, DT) for ne in elements]
+    p1 = exponent(elements, every)
+    print(f"  called every internal step ({DT} s): "
+          f"{' / '.join(f'{c:.0f}' for c in every)} us per simulated s")
+    print(f"fitted exponents: elements {pe:.3f} (above the 2-element line's cost {pa:.3f}; "
+          f"called every {DT} s {p1:.3f}), lines {pl:.3f} (linear: 1)")
     print(f"elements_exponent={pe:.3f} elements_exponent_above_fixed={pa:.3f} "
           f"lines_exponent={pl:.3f} us_per_simulated_s_80={ce[2]:.0f} "
-          f"fixed_us_per_step={c2 * DT:.2f}")
+          f"fixed_us_per_step={c2 * DT:.2f} elements_exponent_call_every_step={p1:.3f}")
 
 
 if __name__ == "__main__":

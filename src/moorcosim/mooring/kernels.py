@@ -141,10 +141,11 @@ STATUS_OK = 0
 STATUS_NO_CONVERGENCE = 1
 STATUS_NOT_FINITE = 2
 STATUS_BAD_INPUT = 3  # non-finite fairlead input, below the seabed, or out of reach
+STATUS_BAD_TIME = 4  # the call's t is not the line's time (``step``)
 
 # numpy error model: no zero-division checks in the hot loops; fastmath without the
 # no-NaN/no-Inf assumptions, so that the NaN checks below still work.
-JIT = {"cache": True, "error_model": "numpy",
+JIT = {"cache": True, "error_model": "numpy", "_nrt": False,
        "fastmath": {"nsz", "arcp", "contract", "afn", "reassoc"}}
 INLINE = {**JIT, "inline": "always"}
 
@@ -681,7 +682,8 @@ def _solve_step(h, t_new, pf, X, T, node, elem, params, istate, W3v, W1v, Bm):
 def _update_active_sets(P, T, elem, params, istate, W3v):
     """After an accepted step: lift-off, slack -> taut, anchor break-out.
 
-    Returns (holding force P_A of eq. 3.49, horizontal pull on the anchor).
+    Returns (holding force P_A of eq. 3.49, horizontal pull on the anchor); (0, 0) for a
+    fixed anchor, which needs neither (``_accept`` reads them only for a dragging one).
     """
     nn = P.shape[0]
     ne = nn - 1
@@ -700,9 +702,10 @@ def _update_active_sets(P, T, elem, params, istate, W3v):
             dz = P[e + 1, 2] - P[e, 2]
             if dx * dx + dy * dy + dz * dz > elem[e, ELEM.l0] ** 2:
                 istate[nn + e] = 0
+    if params[PA.anchor_fixed] > 0.5:  # a fixed anchor neither breaks out nor stops
+        return 0.0, 0.0
     holding, pull = _anchor_load(P, T, elem, params, istate)
-    if (params[PA.anchor_fixed] < 0.5 and istate[nn + ne + IS.anchor_moving] == 0
-            and pull > holding):
+    if istate[nn + ne + IS.anchor_moving] == 0 and pull > holding:
         istate[nn + ne + IS.anchor_moving] = 1
     return holding, pull
 
@@ -1103,6 +1106,74 @@ def advance_auto(dt, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1
     fstate[FS.n_steps] = count
     _finish_step(vel, X, T, node, elem, params, istate, fstate, out, extra, max_it)
     return STATUS_OK
+
+
+# ---- the packed state: every array of a line in one float64 and one int64 vector ----------
+# MooringLine keeps its arrays as views into these two buffers, so that a communication step
+# is one call of ``step`` with seven arguments: numba's dispatcher checks the type of every
+# argument on each call from Python (about 55 ns per array), and the sixteen arrays of
+# ``advance`` cost more than the whole step of a short line (docs/mooring.md 5, "Cost").
+PACKED = ("X", "T", "node", "elem", "params", "fstate", "W3", "W1", "Bm", "pf", "out",
+          "Tsave")
+"""The arrays of the float buffer, in order (``packed_offsets``)."""
+
+
+@njit(**JIT)
+def packed_offsets(nn):
+    """Where the arrays of a line of nn nodes start in its float buffer, in the order of
+    PACKED, and the buffer's length last. Shapes: X (5, nn, 3), T (ne,), node (nn, NODE.size),
+    elem (ne, ELEM.size), params (PA.size,), fstate (FS.size,), W3 (W3.size, nn, 3),
+    W1 (W1.size, nn), Bm (3, 3), pf (3,), out (OUT.size,), Tsave (ne,), ne = nn - 1. The int
+    buffer is [nn, istate (nn + ne + IS.size), isave (the same)]."""
+    ne = nn - 1
+    o_x = 0
+    o_t = o_x + 15 * nn
+    o_node = o_t + ne
+    o_elem = o_node + nn * NODE.size
+    o_par = o_elem + ne * ELEM.size
+    o_fs = o_par + PA.size
+    o_w3 = o_fs + FS.size
+    o_w1 = o_w3 + W3.size * nn * 3
+    o_bm = o_w1 + W1.size * nn
+    o_pf = o_bm + 9
+    o_out = o_pf + 3
+    o_ts = o_out + OUT.size
+    end = o_ts + ne
+    return (o_x, o_t, o_node, o_elem, o_par, o_fs, o_w3, o_w1, o_bm, o_pf, o_out, o_ts, end)
+
+
+@njit(**JIT)
+def step(nsub, h, t, pos, vel, F, I):
+    """One communication step of a line from its packed buffers (``MooringLine.step``).
+
+    t must be the line's time (|t - time| <= 1e-9 max(1, |time|) + 1e-12, else
+    STATUS_BAD_TIME, nothing changed); then nsub > 0: ``advance`` by nsub fixed steps h;
+    nsub = 0: ``advance_auto`` over the communication step h. Returns their status.
+    """
+    nn = I[0]
+    ne = nn - 1
+    o = packed_offsets(nn)
+    X = F[o[0]:o[1]].reshape((5, nn, 3))
+    T = F[o[1]:o[2]]
+    node = F[o[2]:o[3]].reshape((nn, NODE.size))
+    elem = F[o[3]:o[4]].reshape((ne, ELEM.size))
+    params = F[o[4]:o[5]]
+    fstate = F[o[5]:o[6]]
+    W3v = F[o[6]:o[7]].reshape((W3.size, nn, 3))
+    W1v = F[o[7]:o[8]].reshape((W1.size, nn))
+    Bm = F[o[8]:o[9]].reshape((3, 3))
+    pf = F[o[9]:o[10]]
+    out = F[o[10]:o[11]]
+    ni = nn + ne + IS.size
+    istate = I[1:1 + ni]
+    now = fstate[FS.time]
+    if abs(t - now) > 1e-9 * max(1.0, abs(now)) + 1e-12:
+        return STATUS_BAD_TIME
+    if nsub == 0:
+        return advance_auto(h, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1v,
+                            Bm, pf, out, F[o[11]:o[12]], I[1 + ni:1 + 2 * ni])
+    return advance(nsub, h, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1v, Bm,
+                   pf, out)
 
 
 guard_cache(globals())  # layouts and inlined functions come from other files (moorcosim.jit)

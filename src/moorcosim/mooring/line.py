@@ -267,10 +267,13 @@ def _check_options(**options: float) -> None:
             raise InputError(key, value, check[1])
 
 
+_F64 = np.dtype(np.float64)
+
+
 def _vec3(value, buffer: np.ndarray) -> np.ndarray:
     """``value`` as a contiguous float64 (3,) array: itself when it is one, else copied."""
-    if (type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (3,)
-            and value.flags.c_contiguous):
+    if (type(value) is np.ndarray and value.dtype is _F64 and value.strides == (8,)
+            and value.shape == (3,)):
         return value
     buffer[:] = value
     return buffer
@@ -322,27 +325,36 @@ class MooringLine:
         self.tolerance_tension = float(tolerance_tension)
         self.planar = bool(planar)
         self._nn, self._ne = nn, ne = self.mesh.n_nodes, self.mesh.n_elements
-        self._params = self._pack(current_speed, current_dir, ramp_time)
-        self._X = np.empty((5, nn, 3))  # time levels, newest first (the fixed step uses 3)
+        # every array of the kernels is a view into one float and one int buffer
+        # (kernels.packed_offsets): a step is one call with seven arguments (kernels.step)
+        o = K.packed_offsets(nn)
+        self._F = np.zeros(o[-1])
+        ni = nn + ne + IS.size
+        self._I = np.zeros(1 + 2 * ni, dtype=np.int64)
+        self._I[0] = nn
+        F = self._F
+        self._X = F[o[0]:o[1]].reshape(5, nn, 3)  # time levels, newest first (fixed step: 3)
+        self._T = F[o[1]:o[2]]
+        self._node = F[o[2]:o[3]].reshape(nn, NODE.size)
+        self._elem = F[o[3]:o[4]].reshape(ne, ELEM.size)
+        self._params = F[o[4]:o[5]]
+        self._fstate = F[o[5]:o[6]]
+        self._W3 = F[o[6]:o[7]].reshape(W3.size, nn, 3)
+        self._W1 = F[o[7]:o[8]].reshape(W1.size, nn)
+        self._out = F[o[10]:o[11]]
+        self._istate = self._I[1:1 + ni]
+        self._params[:] = self._pack(current_speed, current_dir, ramp_time)
         self._X[:] = self.statics.positions
-        self._T = self.statics.tensions.copy()
-        self._istate = np.zeros(nn + ne + IS.size, dtype=np.int64)
+        self._T[:] = self.statics.tensions
+        self._node[:] = self.mesh.node
+        self._elem[:] = self.mesh.elem
         self._istate[:nn] = self.statics.on_seabed
-        self._fstate = np.zeros(FS.size)
         self._fstate[FS.time] = start_time
-        self._Tsave = np.zeros(ne)  # the automatic step's copy of a step's start
-        self._isave = np.zeros_like(self._istate)
-        self._W3 = np.zeros((W3.size, nn, 3))
-        self._W1 = np.zeros((W1.size, nn))
-        self._Bm = np.zeros((3, 3))
-        self._pf = np.zeros(3)
         self._pos = np.zeros(3)
         self._vel = np.zeros(3)
         self._zero = np.zeros(3)
         self._last_dt = -1.0
-        self._last_n = 0
-        self._node, self._elem = self.mesh.node, self.mesh.elem
-        self._out = np.zeros(OUT.size)
+        self._call = (0, 0.0)  # kernels.step's (nsub, h) for the step _last_dt
         K.outputs(self._vel, self._X, self._T, self._node, self._elem, self._params,
                   self._istate, self._fstate, self._out)
         self._outputs = NamedView(self._out, OUT)
@@ -392,44 +404,39 @@ class MooringLine:
         last internal step that converged (see ``time``).
         """
         if dt != self._last_dt:
-            self._last_n = self._substeps(dt)
+            self._call = self._kernel_step(dt)
             self._last_dt = dt
-        now = self._fstate[FS.time]
-        if abs(t - now) > 1e-9 * max(1.0, abs(now)) + 1e-12:
-            raise InputError("t", t, f"must equal the line's time {float(now)!r} (use set_state "
-                                     "to roll back)")
         pos = _vec3(fairlead_position, self._pos)
         vel = self._zero if fairlead_velocity is None else _vec3(fairlead_velocity, self._vel)
-        if self.automatic:
-            dt = _on_ns_grid(dt)
-            status = K.advance_auto(dt, pos, vel, self._X, self._T, self._node, self._elem,
-                                    self._params, self._istate, self._fstate, self._W3,
-                                    self._W1, self._Bm, self._pf, self._out, self._Tsave,
-                                    self._isave)
-        else:
-            status = K.advance(self._last_n, self.dt_internal, pos, vel, self._X, self._T,
-                               self._node, self._elem, self._params, self._istate,
-                               self._fstate, self._W3, self._W1, self._Bm, self._pf,
-                               self._out)
+        status = K.step(self._call[0], self._call[1], float(t), pos, vel, self._F, self._I)
         if status != K.STATUS_OK:
-            if status == K.STATUS_BAD_INPUT:
-                raise InputError("fairlead position/velocity", (list(pos), list(vel)),
-                                 "must be finite, above the seabed (z > "
-                                 f"{-self._params[PA.depth]}) and within "
-                                 f"{self._params[PA.max_reach]:.0f} m of the anchor")
-            self._raise_failure(status)
+            self._raise_status(status, t, pos, vel)
         return self._force_view
 
-    def _substeps(self, dt: float) -> int:
+    def _kernel_step(self, dt: float) -> tuple[int, float]:
+        """``kernels.step``'s (nsub, h) for the communication step dt: (0, dt on the
+        nanosecond grid) for the automatic step, (dt / dt_internal, dt_internal) for the
+        fixed one. Raises InputError for a dt that is neither."""
         if self.automatic:
             if not (math.isfinite(dt) and dt > 0.0):
                 raise InputError("dt", dt, "must be a positive finite step")
-            return 0
+            return 0, _on_ns_grid(float(dt))
         h = self.dt_internal
         n = int(round(dt / h)) if math.isfinite(dt) and dt > 0.0 else 0
         if n < 1 or abs(n * h - dt) > 1e-9 * dt:
             raise InputError("dt", dt, f"must be a positive whole multiple of dt_internal = {h}")
-        return n
+        return n, h
+
+    def _raise_status(self, status: int, t: float, pos: np.ndarray, vel: np.ndarray) -> None:
+        if status == K.STATUS_BAD_TIME:
+            raise InputError("t", t, f"must equal the line's time {self.time!r} (use set_state "
+                                     "to roll back)")
+        if status == K.STATUS_BAD_INPUT:
+            raise InputError("fairlead position/velocity", (list(pos), list(vel)),
+                             "must be finite, above the seabed (z > "
+                             f"{-self._params[PA.depth]}) and within "
+                             f"{self._params[PA.max_reach]:.0f} m of the anchor")
+        self._raise_failure(status)
 
     def _raise_failure(self, status: int) -> None:
         extra = self._nn + self._ne
