@@ -70,8 +70,9 @@ def one_wave(monkeypatch, omega: float, direction_from: float = 0.0) -> None:
     monkeypatch.setattr(environment, "realise", lambda sea, duration: comp)
 
 
-def run(env: Environment, duration: float, dt: float, **options) -> dict[str, np.ndarray]:
-    v = Vessel(default_vessel_path(), TABLE, env, **options)
+def run(env: Environment, duration: float, dt: float, table: str = TABLE, **options
+        ) -> dict[str, np.ndarray]:
+    v = Vessel(default_vessel_path(), table, env, **options)
     n = int(round(duration / dt))
     out = {k: np.zeros(n) for k in ("t", "z", "pitch", "eta", "X_drift", "Y_drift",
                                     "N_drift")}
@@ -100,10 +101,11 @@ def test_cummins_in_a_regular_wave_gives_the_frequency_domain_rao(ds, monkeypatc
     wave from ahead against the tables' RAOs (M + A(w), B(w), C, F(w)), at five periods
     from 8 s to 20 s (the table's longest wave is lambda/L = 2, 20.4 s: a 25-s wave would
     test the extrapolation, not the model): heave within 2 % (measured 0.4-1.8 %), pitch
-    within 4.5 %. The pitch misses the issue's 2 % at 8 s (3.9 %, near a null of the pitch
-    RAO, 0.03 deg per m) and 20 s (2.4 %): the strip-theory table's A and B are not
+    within 4.5 %. On this strip-theory table the pitch misses the issue's 2 % at 8 s (3.9 %,
+    near a null of the pitch RAO, 0.03 deg per m) and 20 s (2.4 %): its A and B are not
     Kramers-Kronig consistent, and the memory fitted to both cannot match both exactly while
-    staying passive and close to the kernel of B outside the table (docs/waves.md 7.2)."""
+    staying passive and close to the kernel of B outside the table (docs/waves.md 7.2). On a
+    consistent (3-D) table of the same hull both hold within 2 %: the next test."""
     omega = 2 * math.pi / period
     one_wave(monkeypatch, omega)
     env = Environment(wave_spectrum="jonswap", Hs=1.0, Tp=10.0, wave_dir=0.0)
@@ -114,6 +116,38 @@ def test_cummins_in_a_regular_wave_gives_the_frequency_domain_rao(ds, monkeypatc
     assert amplitude(out["t"][last], out["z"][last], omega) == pytest.approx(ref[0], rel=0.02)
     assert amplitude(out["t"][last], out["pitch"][last], omega) == pytest.approx(ref[2],
                                                                                 rel=0.045)
+
+
+TABLE_3D = str(shipped_file("vessels", "esso_osaka_tables_capytaine.nc"))
+"""The same hull by Capytaine (3-D BEM, 0.15-1.6 rad/s, lid): A and B of one potential flow,
+Kramers-Kronig consistent, and B computed down to 42 s (docs/waves.md 7.2)."""
+
+
+@pytest.fixture(scope="module")
+def ds3d():
+    return read_tables(TABLE_3D)
+
+
+@pytest.mark.parametrize("period", [8.0, 12.0, 16.0, 20.0, 25.0])
+def test_cummins_with_a_3d_panel_table_gives_its_rao_within_2_percent(ds3d, monkeypatch,
+                                                                     period):
+    """The issue's acceptance as it stands, heave and pitch within 2 % of the table's
+    frequency-domain RAOs at five periods from 8 to 25 s, on a table whose A and B are
+    consistent: the shipped Capytaine table of the ESSO OSAKA hull (made by
+    ``python -m moorcosim.hydro.capytaine_compare --table``). The vessel's memory is then the
+    kernel of B alone (``fit = "auto"`` chooses "time"; its free decay matches the direct
+    convolution within 1 %, test_radiation.py). Measured: heave -0.7 to +0.8 %, pitch
+    -0.04 to +0.5 %."""
+    omega = 2 * math.pi / period
+    one_wave(monkeypatch, omega)
+    env = Environment(wave_spectrum="jonswap", Hs=1.0, Tp=10.0, wave_dir=0.0)
+    assert Vessel(default_vessel_path(), TABLE_3D, env, horizontal=False).memory.fit == "time"
+    out = run(env, 40 * period + 300.0, 0.05, table=TABLE_3D, horizontal=False)
+    last = out["t"] > out["t"][-1] - 5 * period
+    ref = np.abs(rao(ds3d, omega, math.pi))
+    assert amplitude(out["t"][last], out["z"][last], omega) == pytest.approx(ref[0], rel=0.02)
+    assert amplitude(out["t"][last], out["pitch"][last], omega) == pytest.approx(ref[2],
+                                                                                rel=0.02)
 
 
 def test_linear_response_to_a_jonswap_sea_matches_the_spectral_integral(ds):

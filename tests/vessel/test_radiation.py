@@ -149,6 +149,30 @@ def free_decay_errors(mem, omega, B, M, C) -> list[float]:
             for i in range(3)]
 
 
+TABLE_3D = shipped_file("vessels", "esso_osaka_tables_capytaine.nc")
+
+
+def test_a_consistent_3d_table_gets_the_kernel_of_b_and_it_matches_the_convolution():
+    """The Capytaine table of the same hull (3-D BEM: A and B of one potential flow): the
+    Ogilvie A_inf spreads by under 0.75 % (measured 0.48 % heave, 0.31 % pitch, against 1.7
+    and 5.2 % for the strip table), so the vessel's ``fit = "auto"`` keeps the kernel of B
+    alone, and its state space matches the direct convolution on the free decay within 1 %
+    in heave, roll and pitch (measured 0.81, 0.44, 0.39 %). The strip table is refitted."""
+    ds = read_table_file(TABLE_3D)
+    omega = np.asarray(ds["omega"].values, dtype=float)
+    B = _matrix(ds["radiation_damping"], None, VERTICAL)
+    M = _matrix(ds["inertia_matrix"], None, VERTICAL)
+    C = _matrix(ds["hydrostatic_stiffness"], None, VERTICAL)
+    mem = identify_memory(ds, fit="auto", rigid_mass=M, stiffness=C)
+    assert mem.fit == "time"
+    for i in range(3):
+        assert mem.A_inf_spread[i, i] < 0.0075 * mem.A_inf[i, i], VERTICAL[i]
+    for name, err in zip(VERTICAL, free_decay_errors(mem, omega, B, M, C), strict=True):
+        assert err < 0.01, name
+    strip = identify_memory(read_table_file(TABLE), fit="auto")
+    assert strip.fit == "frequency"
+
+
 def test_esso_osaka_infinite_added_mass_and_kernel_at_zero(esso):
     _, omega, A, B, M, _, mem = esso
     print("A_inf", np.diag(mem.A_inf), "spread", np.diag(mem.A_inf_spread) / np.diag(mem.A_inf))

@@ -121,27 +121,34 @@ def _end_face(points: np.ndarray, n_girth: int, x: float, sign: float
     return V, faces
 
 
-def capytaine_body(hull: Hull, n_girth: int = 16, dx_max: float | None = None):
+def capytaine_body(hull: Hull, n_girth: int = 16, dx_max: float | None = None,
+                   lid: bool = False):
+    """The hull as a Capytaine body (rotation centre G). ``lid``: with a lid on the
+    waterplane, Capytaine's removal of the irregular frequencies (needed above about
+    0.8 rad/s for a VLCC's section, where the interior problem resonates)."""
     import capytaine as cpt
 
     v, f = hull_mesh_half(hull, n_girth, dx_max)
     half = cpt.Mesh(vertices=v, faces=f, name="half")
     mesh = cpt.ReflectionSymmetricMesh(half=half, plane="xOz", name=hull.name)
     mp = hull.mass_properties()
-    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(
-        rotation_center=mp.centre_of_gravity), center_of_mass=mp.centre_of_gravity,
-        mass=mp.mass, name="hull")
+    body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid() if lid else None,
+                            dofs=cpt.rigid_body_dofs(rotation_center=mp.centre_of_gravity),
+                            center_of_mass=mp.centre_of_gravity, mass=mp.mass, name="hull")
     return body
 
 
 def capytaine_tables(hull: Hull, lambda_over_L: np.ndarray = COMPARE_LAMBDA_OVER_L,
                      wave_direction_deg=COMPARE_HEADINGS_DEG, n_girth: int = 16,
-                     dx_max: float | None = None) -> xr.Dataset:
-    """A Capytaine dataset for ``hull`` (our mass matrix, Capytaine's hydrostatics)."""
+                     dx_max: float | None = None, omega: np.ndarray | None = None,
+                     lid: bool = False) -> xr.Dataset:
+    """A Capytaine dataset for ``hull`` (our mass matrix, Capytaine's hydrostatics), at the
+    frequencies of ``lambda_over_L`` or at ``omega`` (rad/s) when given."""
     import capytaine as cpt
 
-    body = capytaine_body(hull, n_girth, dx_max)
-    omega, _ = wave_frequencies(np.asarray(lambda_over_L), hull.L_pp)
+    body = capytaine_body(hull, n_girth, dx_max, lid=lid)
+    if omega is None:
+        omega, _ = wave_frequencies(np.asarray(lambda_over_L), hull.L_pp)
     g = GRAVITY
     hs = body.compute_hydrostatic_stiffness(rho=hull.rho, g=g)
     body.hydrostatic_stiffness = hs
@@ -156,6 +163,47 @@ def capytaine_tables(hull: Hull, lambda_over_L: np.ndarray = COMPARE_LAMBDA_OVER
                               "rho": [hull.rho], "g": [g]})
     ds = cpt.BEMSolver().fill_dataset(test, body, progress_bar=False)
     return ds.squeeze([d for d in ("g", "rho", "water_depth") if d in ds.dims], drop=False)
+
+
+TABLE_OMEGA = np.round(np.arange(0.15, 1.6001, 0.025), 3)
+"""Frequencies (rad/s) of ``capytaine_table``: periods 3.9-42 s, so that the radiation
+damping is computed, not extended, over the band of a VLCC's memory (docs/waves.md 7.2)."""
+TABLE_HEADINGS_DEG = np.arange(0.0, 360.0, 10.0)
+
+
+def capytaine_table(hull: Hull, out: str, omega: np.ndarray = TABLE_OMEGA,
+                    headings_deg: np.ndarray = TABLE_HEADINGS_DEG, n_girth: int = 16) -> str:
+    """Write a whole vessel table of ``hull`` computed by Capytaine (3-D BEM, irregular
+    frequencies removed by a lid) to ``out`` in our table format (docs/tables-format.md),
+    through the same import as ``moorcosim tables --from-capytaine``. No mean drift
+    (``drift_available = 0``). Returns the path written."""
+    import tempfile
+    from pathlib import Path
+
+    import capytaine as cpt
+
+    from .tables import write_tables
+    from .wamit import import_capytaine
+
+    ds = capytaine_tables(hull, wave_direction_deg=headings_deg, n_girth=n_girth,
+                          omega=np.asarray(omega, dtype=float), lid=True)
+    mp = hull.mass_properties()
+    with tempfile.TemporaryDirectory() as tmp:
+        raw = Path(tmp) / "capytaine.nc"
+        keep = [v for v in ds.data_vars if "theta" not in ds[v].dims]
+        cpt.export_dataset(str(raw), ds[keep].drop_vars("theta", errors="ignore"),
+                           format="netcdf")
+        table = import_capytaine(raw, L_pp=hull.L_pp, B=hull.B, draught=hull.draught,
+                                 displacement=mp.mass / hull.rho, name=hull.name)
+    table.attrs["method"] = (f"Capytaine {_capytaine_version()} 3-D BEM, {n_girth} panels per "
+                             "half girth, lid (irregular frequencies removed)")
+    return str(write_tables(table, out))
+
+
+def _capytaine_version() -> str:
+    import capytaine as cpt
+
+    return str(cpt.__version__)
 
 
 def sectional_heave_added_mass(hull: Hull, lambda_over_L: float, bin_width: float = 4.0,
@@ -275,11 +323,17 @@ def main(argv: list[str] | None = None) -> int:
                     help="default | OFFSETS.toml | particulars.toml")
     ap.add_argument("--out", help="the plot file (PNG)")
     ap.add_argument("--n-girth", type=int, default=16, help="Capytaine panels per half girth")
+    ap.add_argument("--table", metavar="OUT.nc",
+                    help="instead: write a whole table of the hull computed by Capytaine "
+                         "(0.15-1.6 rad/s, 36 headings, lid) to OUT.nc, in our format")
     ap.add_argument("--sections", type=float, metavar="LAMBDA_OVER_L",
                     help="instead: print the heave added mass per metre along the hull at this "
                     "lambda/L, Capytaine against ours (4-m bins; 24 panels per half girth)")
     args = ap.parse_args(argv)
     hull = load_hull(args.hull)
+    if args.table is not None:
+        print(f"wrote {capytaine_table(hull, args.table, n_girth=args.n_girth)}")
+        return 0
     if args.sections is not None:
         s = sectional_heave_added_mass(hull, args.sections)
         print(f"{'x (m)':>8} {'Capytaine':>10} {'unified':>10} {'strip':>10}   (t/m)")

@@ -224,7 +224,7 @@ class Vessel:
         self.components = components
         self.sea = sea_arrays(self._dataset, components, vd.mass, vd.I_zz,
                               (initial.x, initial.y), gusts)
-        self.memory = identify_memory(self._dataset, fit="frequency",
+        self.memory = identify_memory(self._dataset, fit="auto",
                                       rigid_mass=self.rigid_body_matrix(),
                                       stiffness=self.coefficients.C)
 

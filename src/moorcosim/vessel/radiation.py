@@ -393,6 +393,15 @@ def refit_to_table(fit: KernelFit, omega: np.ndarray, A: np.ndarray, B: np.ndarr
     return KernelFit(fit.A, fit.B, c, fit.order, err), a_inf
 
 
+CONSISTENT_SPREAD = 0.0075
+"""``identify_memory(fit="auto")``: a table whose Ogilvie A_inf spreads (standard deviation
+over the band) by at most this share of A_inf in every fitted diagonal term counts as
+Kramers-Kronig consistent. Measured (heave, roll, pitch): the Capytaine table of the ESSO
+OSAKA hull 0.48, 0.05, 0.31 %; the shipped strip-theory tables 1.72, 0.23, 5.24 % (default)
+and 0.95, 0.23, 1.00 % (thesis variant): 0.75 % lies between them with a margin of 1.3-1.5
+on both sides (docs/waves.md 7.2)."""
+
+
 def identify_memory(ds_or_arrays, dofs: tuple[str, ...] = VERTICAL, tolerance: float = 0.01,
                     dt: float = 0.25, t_max: float = 60.0, coupling_threshold: float = 0.01,
                     max_order: int = 24, fit: str = "time", rigid_mass: np.ndarray | None = None,
@@ -411,7 +420,13 @@ def identify_memory(ds_or_arrays, dofs: tuple[str, ...] = VERTICAL, tolerance: f
     ``fit = "frequency"``: then each fitted kernel's poles are taken again at ``extra_order``
     more, and its output vector and A_inf_ij refitted to the table's A and B
     (:func:`refit_to_table`), weighted by w / |Z| when ``rigid_mass`` and ``stiffness`` (3 x
-    3, [equation, motion]) give the impedance. The vessel uses this (docs/waves.md).
+    3, [equation, motion]) give the impedance.
+
+    ``fit = "auto"`` (the vessel's, docs/waves.md 7.2): "time" when the table's A and B obey
+    the Kramers-Kronig relation, i.e. when the Ogilvie estimate of A_inf spreads over the
+    band by at most CONSISTENT_SPREAD of A_inf in every fitted diagonal term (a 3-D panel
+    code's table: the kernel of B alone then reproduces A), else "frequency" (a strip-theory
+    table). The chosen fit is the result's ``fit``.
     """
     dofs = tuple(dofs)
     omega, A, B = _arrays(ds_or_arrays, dofs)
@@ -431,6 +446,9 @@ def identify_memory(ds_or_arrays, dofs: tuple[str, ...] = VERTICAL, tolerance: f
             if peak[i, j] > 0.0 and peak[i, j] >= coupling_threshold * ref:
                 fits[(i, j)] = smallest_fit(t, K[:, i, j], dt, tolerance, max_order)
     a_inf_value = a_inf.value.copy()
+    if fit == "auto":
+        fit = "time" if all(a_inf.spread[i, i] <= CONSISTENT_SPREAD * abs(a_inf.value[i, i])
+                            for (i, j) in fits if i == j) else "frequency"
     if fit == "frequency":
         order = np.argsort(omega)
         w = omega[order]
@@ -444,8 +462,8 @@ def identify_memory(ds_or_arrays, dofs: tuple[str, ...] = VERTICAL, tolerance: f
             fits[(i, j)], a_inf_value[i, j] = refit_to_table(richer, w, A[order, i, j],
                                                              B[order, i, j], weight)
     elif fit != "time":
-        raise InputError("fit", fit, "must be 'time' (the kernel of B) or 'frequency' "
-                                     "(refitted to the table's A and B)")
+        raise InputError("fit", fit, "must be 'time' (the kernel of B), 'frequency' "
+                                     "(refitted to the table's A and B) or 'auto'")
     Ar, Br, Cr = _assemble(fits, n)
     names = {(dofs[i], dofs[j]): f for (i, j), f in fits.items()}
     return RadiationMemory(dofs, a_inf_value, a_inf.spread, Ar, Br, Cr,
