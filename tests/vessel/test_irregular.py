@@ -24,6 +24,15 @@ from moorcosim.vessel.definition import default_vessel_path, load_vessel
 TABLE = str(shipped_file("vessels", "esso_osaka_tables.nc"))
 VERTICAL = ["Heave", "Roll", "Pitch"]
 
+TABLE_3D = str(shipped_file("vessels", "esso_osaka_tables_capytaine.nc"))
+"""The same hull by Capytaine (3-D BEM, 0.15-1.6 rad/s, lid): A and B of one potential flow,
+Kramers-Kronig consistent, and B computed down to 42 s (docs/waves.md 7.2)."""
+
+
+@pytest.fixture(scope="module")
+def ds3d():
+    return read_tables(TABLE_3D)
+
 
 @pytest.fixture(scope="module")
 def ds():
@@ -118,16 +127,6 @@ def test_cummins_in_a_regular_wave_gives_the_frequency_domain_rao(ds, monkeypatc
                                                                                 rel=0.045)
 
 
-TABLE_3D = str(shipped_file("vessels", "esso_osaka_tables_capytaine.nc"))
-"""The same hull by Capytaine (3-D BEM, 0.15-1.6 rad/s, lid): A and B of one potential flow,
-Kramers-Kronig consistent, and B computed down to 42 s (docs/waves.md 7.2)."""
-
-
-@pytest.fixture(scope="module")
-def ds3d():
-    return read_tables(TABLE_3D)
-
-
 @pytest.mark.parametrize("period", [8.0, 12.0, 16.0, 20.0, 25.0])
 def test_cummins_with_a_3d_panel_table_gives_its_rao_within_2_percent(ds3d, monkeypatch,
                                                                      period):
@@ -150,19 +149,22 @@ def test_cummins_with_a_3d_panel_table_gives_its_rao_within_2_percent(ds3d, monk
                                                                                 rel=0.02)
 
 
-def test_linear_response_to_a_jonswap_sea_matches_the_spectral_integral(ds):
+@pytest.mark.parametrize("which", ["strip", pytest.param("3d", marks=pytest.mark.slow)])
+def test_linear_response_to_a_jonswap_sea_matches_the_spectral_integral(ds, ds3d, which):
     """3 hours of JONSWAP (Hs 4.96 m, Tp 12 s) from ahead: the standard deviations of heave
     and pitch equal sqrt(int |RAO|^2 S d omega) within 10 %, the wave's 4 std(eta) its Hs
-    within 2 %."""
+    within 2 %; on the strip table and (slow, 47 s) on the 3-D one, integrated over its
+    0.2-1.6 rad/s (measured 2.3 % heave, 0.4 % pitch)."""
+    table, data, w_max = (TABLE, ds, 3.0) if which == "strip" else (TABLE_3D, ds3d, 1.6)
     Hs, Tp = 4.96, 12.0
     env = Environment(wave_spectrum="jonswap", Hs=Hs, Tp=Tp, wave_dir=0.0, wave_seed=3)
-    out = run(env, 10800.0 + 200.0, 0.1, horizontal=False)
+    out = run(env, 10800.0 + 200.0, 0.1, table=table, horizontal=False)
     keep = out["t"] > 200.0
     assert 4 * out["eta"][keep].std() == pytest.approx(Hs, rel=0.02)
     for name, dof in (("z", 0), ("pitch", 2)):
         def integrand(w, dof=dof):
-            return abs(rao(ds, w, math.pi)[dof]) ** 2 * jonswap(np.array([w]), Hs, Tp)[0]
-        var, _ = integrate.quad(integrand, 0.2, 3.0, limit=200)
+            return abs(rao(data, w, math.pi)[dof]) ** 2 * jonswap(np.array([w]), Hs, Tp)[0]
+        var, _ = integrate.quad(integrand, 0.2, w_max, limit=200)
         assert out[name][keep].std() == pytest.approx(math.sqrt(var), rel=0.10), name
 
 
