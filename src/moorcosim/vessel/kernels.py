@@ -80,7 +80,11 @@ STATUS_OK = 0
 STATUS_NOT_FINITE_STATE = 1
 STATUS_NOT_FINITE_FORCE = 2
 
-INLINE = {"cache": True, "inline": "always"}
+NOREF = {"cache": True, "_nrt": False}
+"""Compiled without numba's reference counting (as the line kernels, docs/mooring.md 10):
+a kernel cannot allocate (the compiler refuses), no view pays an atomic count; 17 % of
+a step (benchmarks/README.md, vessel_step.py)."""
+INLINE = {**NOREF, "inline": "always"}
 
 
 @njit(**INLINE)
@@ -180,7 +184,7 @@ def _hold_vertical(ds):
     ds[STATE.heave_rate] = ds[STATE.roll_rate] = ds[STATE.pitch_rate] = 0.0
 
 
-@njit(cache=True)
+@njit(**NOREF)
 def _derivs(t: float, s: np.ndarray, P: np.ndarray, H: np.ndarray, fl: np.ndarray,
             F: np.ndarray, ds: np.ndarray, row: np.ndarray, loads: np.ndarray,
             record: bool, wl: np.ndarray) -> None:
@@ -315,7 +319,7 @@ def _stage(s, tmp, h, k):
         tmp[i] = s[i] + h * k[i]
 
 
-@njit(cache=True)
+@njit(**NOREF)
 def step(values: np.ndarray, W: np.ndarray, t: float, dt: float, P: np.ndarray,
          H: np.ndarray, fl: np.ndarray, F: np.ndarray, pos: np.ndarray, vel: np.ndarray) -> int:
     """One RK4 step of the twelve states; ``values`` holds the states then the loads record
@@ -346,7 +350,7 @@ def step(values: np.ndarray, W: np.ndarray, t: float, dt: float, P: np.ndarray,
     return STATUS_OK
 
 
-@njit(cache=True)
+@njit(**NOREF)
 def evaluate(values: np.ndarray, W: np.ndarray, t: float, P: np.ndarray, H: np.ndarray,
              fl: np.ndarray, F: np.ndarray, pos: np.ndarray, vel: np.ndarray) -> None:
     """Loads and fairlead kinematics at the current state, without stepping."""
@@ -370,7 +374,7 @@ def _component_row(TFa, i, mu, mu0, dmu, c):
         c[q] = (1.0 - w) * TFa[i, j, q] + w * TFa[i, j + 1, q]
 
 
-@njit(cache=True)
+@njit(**NOREF)
 def _sea_levels(t, dt, s, P, SCa, TFa, GCa, WS, c):
     """The sea's sums of one step (docs/waves.md), at tau = 0, dt/2, dt (rows 0-2 of WS,
     ``WL``) and the wave-frequency motions at t + dt (row 3, ``WF``).
@@ -472,7 +476,7 @@ def _memory_rates(Z, s, Ar, Br, dz):
         dz[p] = acc
 
 
-@njit(cache=True)
+@njit(**NOREF)
 def step_sea(values: np.ndarray, W: np.ndarray, Z: np.ndarray, WZ: np.ndarray,
              WS: np.ndarray, t: float, dt: float, P: np.ndarray, H: np.ndarray,
              fl: np.ndarray, F: np.ndarray, pos: np.ndarray, vel: np.ndarray,
@@ -553,7 +557,7 @@ def _sea_outputs(values, WS, tmp, P, fl, pos, vel):
     fairlead_kinematics(tmp, P[PV.zg], fl, pos, vel)
 
 
-@njit(cache=True)
+@njit(**NOREF)
 def evaluate_sea(values: np.ndarray, W: np.ndarray, Z: np.ndarray, WS: np.ndarray,
                  t: float, P: np.ndarray, H: np.ndarray, fl: np.ndarray, F: np.ndarray,
                  pos: np.ndarray, vel: np.ndarray, SCa: np.ndarray, TFa: np.ndarray,
