@@ -323,7 +323,8 @@ def _vessel_spec(r: FieldReader, data: dict, base: Path) -> VesselSpec:
 
 def _table_file(r: FieldReader, value: str, base: Path) -> str:
     """``vessel.table_file``: a path relative to the case file, or the bare name of a table
-    shipped with the vessels (``esso_osaka_tables``, ``esso_osaka_tables_thesis``)."""
+    shipped with the vessels (``esso_osaka_tables``, ``esso_osaka_tables_thesis``,
+    ``esso_osaka_tables_capytaine``)."""
     candidate = (base / value).resolve()
     if candidate.is_file():
         return str(candidate)
