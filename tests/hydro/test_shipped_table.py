@@ -39,3 +39,27 @@ def test_shipped_tables_match_the_solver(table, method, drift):
         np.testing.assert_allclose(a, b, rtol=1e-8, atol=1e-6 * np.max(np.abs(b)))
     np.testing.assert_allclose(shipped["hydrostatic_stiffness"].values,
                                fresh["hydrostatic_stiffness"].values, rtol=1e-10)
+
+
+def test_shipped_capytaine_table_is_what_capytaine_computes():
+    """The 3-D table (docs/waves.md 7.2) is not stale: one frequency (0.5 rad/s) in head seas
+    solved again by Capytaine through ``capytaine_tables`` (the lid, the same mesh) and read
+    the same way, against the shipped file."""
+    pytest.importorskip("capytaine")
+    from moorcosim.hydro.capytaine_compare import capytaine_tables
+    from moorcosim.shipped import shipped_file
+
+    hull = load_hull("default")
+    shipped = read_tables(shipped_file("vessels", "esso_osaka_tables_capytaine.nc"))
+    assert shipped.sizes["omega"] == 59 and shipped.sizes["wave_direction"] == 36
+    assert "Capytaine" in shipped.attrs["method"] and int(shipped.attrs["drift_available"]) == 0
+    fresh = read_tables(capytaine_tables(hull, wave_direction_deg=[180.0], omega=np.array([0.5]),
+                                         lid=True), L_pp=hull.L_pp)
+    i = int(np.argmin(abs(shipped["omega"].values - 0.5)))
+    j = int(np.argmin(abs(np.degrees(shipped["wave_direction"].values) - 180.0)))
+    for name in ("added_mass", "radiation_damping"):
+        a, b = shipped[name].isel(omega=i).values, fresh[name].isel(omega=0).values
+        np.testing.assert_allclose(a, b, rtol=1e-6, atol=1e-6 * np.max(np.abs(b)))
+    a = shipped["excitation_force"].isel(omega=i, wave_direction=j).values
+    b = fresh["excitation_force"].isel(omega=0, wave_direction=0).values
+    np.testing.assert_allclose(a, b, rtol=1e-6, atol=1e-6 * np.max(np.abs(b)))

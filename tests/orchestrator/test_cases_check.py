@@ -67,7 +67,7 @@ def test_a_case_selects_a_shipped_table_by_name(tmp_path):
 
     path = write_case(tmp_path, duration=1.0)
     text = path.read_text()
-    for name in ("esso_osaka_tables", "esso_osaka_tables_thesis"):
+    for name in ("esso_osaka_tables", "esso_osaka_tables_thesis", "esso_osaka_tables_capytaine"):
         path.write_text(text.replace('file = "esso_osaka"',
                                      f'file = "esso_osaka"\ntable_file = "{name}"'))
         assert load_case(path).vessel.table_file == str(shipped_file("vessels", f"{name}.nc"))
