@@ -61,10 +61,11 @@ def analyse(design: Design, out: Path, runs: list[Run], cases: dict[str, SweepCa
         sc = cases[r.name]
         folder = out / r.name
         summary = folder / "summary.json"
-        status = ""
+        status, warnings = "", []
         if summary.is_file():
             try:
-                status = json.loads(summary.read_text()).get("status", "")
+                data = json.loads(summary.read_text())
+                status, warnings = data.get("status", ""), list(data.get("warnings") or [])
             except ValueError:
                 status = "unreadable"
         if status != "completed":
@@ -73,7 +74,7 @@ def analyse(design: Design, out: Path, runs: list[Run], cases: dict[str, SweepCa
         stats = cached_run_statistics(folder, sc.hash, sc.case, window_start(design, r), info,
                                       exclude=r.line)
         groups.setdefault((r.environment, r.condition, r.line), []).append(
-            {**stats, "seed": r.seed, "run": r.name})
+            {**stats, "seed": r.seed, "run": r.name, "warnings": warnings})
     conditions = []
     for (env, cond, line), seeds in groups.items():
         if len(seeds) < 2:
@@ -85,6 +86,8 @@ def analyse(design: Design, out: Path, runs: list[Run], cases: dict[str, SweepCa
                            "seeds": [s["seed"] for s in seeds],
                            "runs": [s["run"] for s in seeds],
                            "break_time": design.break_at(env) if cond == "transient" else None,
+                           # the runs' plausibility warnings (summary.json), each once
+                           "warnings": sorted({w for s in seeds for w in s["warnings"]}),
                            **st})
     return {"conditions": conditions, "missing": sorted(missing), "lines": {
         n: {"mbl_per_segment": list(li.mbls), "segments": list(li.segment_names),

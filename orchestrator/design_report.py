@@ -106,6 +106,18 @@ def _markdown(res: dict, plots: list[Path], out: Path) -> str:
     if res["missing"]:
         md += [f"Missing runs ({len(res['missing'])}): " + ", ".join(res["missing"][:40])
                + (" ..." if len(res["missing"]) > 40 else ""), ""]
+    warned: dict[str, list[str]] = {}
+    for c in res["conditions"]:
+        for w in c.get("warnings", []):
+            warned.setdefault(w, []).append(
+                f"{c['environment']} {CONDITION_TITLE[c['condition']]}"
+                + (f" {c['line']}" if c["line"] else ""))
+    if warned:
+        md += ["## Plausibility warnings of the runs", "",
+               "The runs' own warnings (their `summary.json`; docs/cases.md, plausibility), "
+               "each once, with the conditions whose runs gave it:", ""]
+        md += [f"- {w} ({', '.join(where)})" for w, where in warned.items()]
+        md += [""]
     # summary: per condition and line, the worst environment
     md += ["## Summary: the worst environment per line and condition", "",
            "| line | condition | environment | mean T (kN) | dynamic T (kN) | factors | design T "

@@ -162,6 +162,19 @@ def test_a_small_design_end_to_end(tmp_path):
     assert (out / "head-intact-s01" / "timeseries.nc").stat().st_mtime_ns == mtime
     after = json.loads((out / "design.json").read_text())
     assert after["conditions"] == json.loads(before)["conditions"]
+    # a run's plausibility warnings reach its condition in design.json and design.md
+    summary = out / "head-intact-s01" / "summary.json"
+    data = json.loads(summary.read_text())
+    data["warnings"] = [*data.get("warnings", []), "a test warning of one seed"]
+    summary.write_text(json.dumps(data))
+    assert main(["design", str(path), "--out", str(out), "--workers", "1", "--quiet"]) == 0
+    res = json.loads((out / "design.json").read_text())
+    for c in res["conditions"]:
+        warned = "a test warning of one seed" in c["warnings"]
+        assert warned == (c["environment"] == "head" and c["condition"] == "intact")
+    md = (out / "design.md").read_text()
+    assert "## Plausibility warnings of the runs" in md
+    assert "- a test warning of one seed (head intact)" in md
 
 
 def test_ctrl_c_keeps_the_runs_and_the_same_command_resumes(tmp_path):
