@@ -284,8 +284,9 @@ def test_bad_step_arguments_raise_clear_errors():
         ml.step(0.0, DT, [5000.0, 0.0, -22.05], [0, 0, 0])
     with pytest.raises(InputError, match="multiple of dt_internal"):
         ml.step(0.0, 0.015, p, [0, 0, 0])
-    with pytest.raises(InputError, match="line's time"):
-        ml.step(1.0, DT, p, [0, 0, 0])
+    for t in (1.0, float("nan")):
+        with pytest.raises(InputError, match="line's time"):
+            ml.step(t, DT, p, [0, 0, 0])
     assert ml.time == 0.0  # nothing was stepped
     ml.step(0.0, DT, p, [0, 0, 0])
     assert ml.time == pytest.approx(DT)

@@ -1167,7 +1167,7 @@ def step(nsub, h, t, pos, vel, F, I):
     ni = nn + ne + IS.size
     istate = I[1:1 + ni]
     now = fstate[FS.time]
-    if abs(t - now) > 1e-9 * max(1.0, abs(now)) + 1e-12:
+    if not abs(t - now) <= 1e-9 * max(1.0, abs(now)) + 1e-12:  # a NaN t is refused too
         return STATUS_BAD_TIME
     if nsub == 0:
         return advance_auto(h, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1v,
