@@ -1110,9 +1110,10 @@ def advance_auto(dt, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1
 
 # ---- the packed state: every array of a line in one float64 and one int64 vector ----------
 # MooringLine keeps its arrays as views into these two buffers, so that a communication step
-# is one call of ``step`` with seven arguments: numba's dispatcher checks the type of every
-# argument on each call from Python (about 55 ns per array), and the sixteen arrays of
-# ``advance`` cost more than the whole step of a short line (docs/mooring.md 5, "Cost").
+# is one call of ``step_fixed`` or ``step_auto`` with seven arguments: numba's dispatcher
+# checks the type of every argument on each call from Python (about 55 ns per array), and
+# the sixteen arrays of ``advance`` cost more than the whole step of a short line
+# (docs/mooring.md 10).
 PACKED = ("X", "T", "node", "elem", "params", "fstate", "W3", "W1", "Bm", "pf", "out",
           "Tsave")
 """The arrays of the float buffer, in order (``packed_offsets``)."""
@@ -1142,38 +1143,50 @@ def packed_offsets(nn):
     return (o_x, o_t, o_node, o_elem, o_par, o_fs, o_w3, o_w1, o_bm, o_pf, o_out, o_ts, end)
 
 
-@njit(**JIT)
-def step(nsub, h, t, pos, vel, F, I):
-    """One communication step of a line from its packed buffers (``MooringLine.step``).
-
-    t must be the line's time (|t - time| <= 1e-9 max(1, |time|) + 1e-12, else
-    STATUS_BAD_TIME, nothing changed); then nsub > 0: ``advance`` by nsub fixed steps h;
-    nsub = 0: ``advance_auto`` over the communication step h. Returns their status.
-    """
+@njit(**INLINE)
+def _unpack(F, I):
+    """The views of a line's packed buffers (``packed_offsets``): X, T, node, elem, params,
+    istate, fstate, W3, W1, Bm, pf, out, Tsave, isave."""
     nn = I[0]
     ne = nn - 1
     o = packed_offsets(nn)
-    X = F[o[0]:o[1]].reshape((5, nn, 3))
-    T = F[o[1]:o[2]]
-    node = F[o[2]:o[3]].reshape((nn, NODE.size))
-    elem = F[o[3]:o[4]].reshape((ne, ELEM.size))
-    params = F[o[4]:o[5]]
-    fstate = F[o[5]:o[6]]
-    W3v = F[o[6]:o[7]].reshape((W3.size, nn, 3))
-    W1v = F[o[7]:o[8]].reshape((W1.size, nn))
-    Bm = F[o[8]:o[9]].reshape((3, 3))
-    pf = F[o[9]:o[10]]
-    out = F[o[10]:o[11]]
     ni = nn + ne + IS.size
-    istate = I[1:1 + ni]
+    return (F[o[0]:o[1]].reshape((5, nn, 3)), F[o[1]:o[2]],
+            F[o[2]:o[3]].reshape((nn, NODE.size)), F[o[3]:o[4]].reshape((ne, ELEM.size)),
+            F[o[4]:o[5]], I[1:1 + ni], F[o[5]:o[6]], F[o[6]:o[7]].reshape((W3.size, nn, 3)),
+            F[o[7]:o[8]].reshape((W1.size, nn)), F[o[8]:o[9]].reshape((3, 3)), F[o[9]:o[10]],
+            F[o[10]:o[11]], F[o[11]:o[12]], I[1 + ni:1 + 2 * ni])
+
+
+@njit(**INLINE)
+def _on_time(t, fstate):
+    """t is the line's time: |t - time| <= 1e-9 max(1, |time|) + 1e-12 (a NaN t is not)."""
     now = fstate[FS.time]
-    if not abs(t - now) <= 1e-9 * max(1.0, abs(now)) + 1e-12:  # a NaN t is refused too
+    return abs(t - now) <= 1e-9 * max(1.0, abs(now)) + 1e-12
+
+
+@njit(**JIT)
+def step_fixed(nsub, h, t, pos, vel, F, I):
+    """One communication step of a line from its packed buffers (``MooringLine.step``) with
+    the fixed internal step: ``advance`` by nsub steps h. t must be the line's time (else
+    STATUS_BAD_TIME, nothing changed). Returns the status. (Two entry points rather than one
+    with a switch: a process compiles only the scheme it runs.)"""
+    X, T, node, elem, params, istate, fstate, W3v, W1v, Bm, pf, out, _, _ = _unpack(F, I)
+    if not _on_time(t, fstate):
         return STATUS_BAD_TIME
-    if nsub == 0:
-        return advance_auto(h, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1v,
-                            Bm, pf, out, F[o[11]:o[12]], I[1 + ni:1 + 2 * ni])
     return advance(nsub, h, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1v, Bm,
                    pf, out)
+
+
+@njit(**JIT)
+def step_auto(nsub, dt, t, pos, vel, F, I):
+    """``step_fixed`` with the automatic internal step: ``advance_auto`` over the
+    communication step dt (nsub is not used; the same arguments as ``step_fixed``)."""
+    X, T, node, elem, params, istate, fstate, W3v, W1v, Bm, pf, out, Ts, Is = _unpack(F, I)
+    if not _on_time(t, fstate):
+        return STATUS_BAD_TIME
+    return advance_auto(dt, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1v, Bm,
+                        pf, out, Ts, Is)
 
 
 guard_cache(globals())  # layouts and inlined functions come from other files (moorcosim.jit)

@@ -326,7 +326,8 @@ class MooringLine:
         self.planar = bool(planar)
         self._nn, self._ne = nn, ne = self.mesh.n_nodes, self.mesh.n_elements
         # every array of the kernels is a view into one float and one int buffer
-        # (kernels.packed_offsets): a step is one call with seven arguments (kernels.step)
+        # (kernels.packed_offsets): a step is one call with seven arguments
+        # (kernels.step_fixed / step_auto)
         o = K.packed_offsets(nn)
         self._F = np.zeros(o[-1])
         ni = nn + ne + IS.size
@@ -354,7 +355,8 @@ class MooringLine:
         self._vel = np.zeros(3)
         self._zero = np.zeros(3)
         self._last_dt = -1.0
-        self._call = (0, 0.0)  # kernels.step's (nsub, h) for the step _last_dt
+        self._call = (0, 0.0)  # the kernel's (nsub, h) for the step _last_dt
+        self._kernel = K.step_auto if self.automatic else K.step_fixed
         K.outputs(self._vel, self._X, self._T, self._node, self._elem, self._params,
                   self._istate, self._fstate, self._out)
         self._outputs = NamedView(self._out, OUT)
@@ -408,13 +410,14 @@ class MooringLine:
             self._last_dt = dt
         pos = _vec3(fairlead_position, self._pos)
         vel = self._zero if fairlead_velocity is None else _vec3(fairlead_velocity, self._vel)
-        status = K.step(self._call[0], self._call[1], float(t), pos, vel, self._F, self._I)
+        status = self._kernel(self._call[0], self._call[1], float(t), pos, vel, self._F,
+                              self._I)
         if status != K.STATUS_OK:
             self._raise_status(status, t, pos, vel)
         return self._force_view
 
     def _kernel_step(self, dt: float) -> tuple[int, float]:
-        """``kernels.step``'s (nsub, h) for the communication step dt: (0, dt on the
+        """The kernel's (nsub, h) for the communication step dt: (0, dt on the
         nanosecond grid) for the automatic step, (dt / dt_internal, dt_internal) for the
         fixed one. Raises InputError for a dt that is neither."""
         if self.automatic:
