@@ -155,23 +155,22 @@ def test_a_small_design_end_to_end(tmp_path):
         assert worst == max(u, key=u.get)
     # the weakest segment of the Table 5.1 line is its 102-mm chain (R3: lowest MBL)
     assert {li["weakest_segment"] for li in res["lines"].values()} == {"chain102"}
-    # nothing to run a second time; the report is the same
-    before = (out / "design.json").read_text()
+    # nothing to run a second time; the report is the same but for a warning written into
+    # one run's summary.json meanwhile, which reaches its condition in design.json and .md
+    before = json.loads((out / "design.json").read_text())
     mtime = (out / "head-intact-s01" / "timeseries.nc").stat().st_mtime_ns
-    assert main(["design", str(path), "--out", str(out), "--workers", "1", "--quiet"]) == 0
-    assert (out / "head-intact-s01" / "timeseries.nc").stat().st_mtime_ns == mtime
-    after = json.loads((out / "design.json").read_text())
-    assert after["conditions"] == json.loads(before)["conditions"]
-    # a run's plausibility warnings reach its condition in design.json and design.md
     summary = out / "head-intact-s01" / "summary.json"
     data = json.loads(summary.read_text())
     data["warnings"] = [*data.get("warnings", []), "a test warning of one seed"]
     summary.write_text(json.dumps(data))
     assert main(["design", str(path), "--out", str(out), "--workers", "1", "--quiet"]) == 0
-    res = json.loads((out / "design.json").read_text())
-    for c in res["conditions"]:
-        warned = "a test warning of one seed" in c["warnings"]
-        assert warned == (c["environment"] == "head" and c["condition"] == "intact")
+    assert (out / "head-intact-s01" / "timeseries.nc").stat().st_mtime_ns == mtime
+    after = json.loads((out / "design.json").read_text())
+    for b, a in zip(before["conditions"], after["conditions"], strict=True):
+        warned = "a test warning of one seed" in a["warnings"]
+        assert warned == (a["environment"] == "head" and a["condition"] == "intact")
+        assert {k: v for k, v in a.items() if k != "warnings"} == \
+            {k: v for k, v in b.items() if k != "warnings"}
     md = (out / "design.md").read_text()
     assert "## Plausibility warnings of the runs" in md
     assert "- a test warning of one seed (head intact)" in md
