@@ -211,7 +211,9 @@ def _simulate(case: Case, mode: str, log: logging.Logger, fmu_cache: Path | None
         if stop_after is not None:
             n_steps = min(n_steps, int(round(stop_after / sim.dt)))
         for k in range(1, n_steps + 1):
-            loop.step()
+            if _SIGNAL["first"] is not None:  # an interrupt whose KeyboardInterrupt was lost
+                raise KeyboardInterrupt  # (raised inside a finalizer or a C callback, which
+            loop.step()  # only print it): the run still stops, as interrupted
             t = k * sim.dt
             if line_every == 1 or k % line_every == 0:
                 rec.track_tension(t, loop.forces)

@@ -199,3 +199,31 @@ def test_ctrl_c_inside_an_fmu_step_and_a_double_ctrl_c_end_as_interrupted(tmp_pa
     assert summary["status"] == nc_status == "interrupted", stdout
     assert summary["stopped_at"] == pytest.approx(nc_stop) == pytest.approx(t_last)
     assert "Traceback" not in stdout and proc.returncode == 1
+
+
+def test_an_interrupt_whose_keyboardinterrupt_was_lost_still_stops_the_run(tmp_path,
+                                                                         monkeypatch):
+    """A signal handler's KeyboardInterrupt raised inside a finalizer or a C callback is only
+    printed by Python ("Exception ignored"): the handler has noted the signal, but nothing
+    stops the loop. Seen once in CI: the installed script ran a SIGINT-ed case to its end
+    and exited 0. The loop checks the noted signal at each step: the run ends interrupted,
+    deterministically (the lost raise is simulated here by noting the signal without it)."""
+    import signal
+
+    import moorcosim_orchestrator.run as run_module
+    from moorcosim_orchestrator.recorder import Recorder
+
+    sample = Recorder.sample
+
+    def sample_and_lose_an_interrupt(self, t, *args, **kwargs):
+        if t >= 2.0:
+            run_module._SIGNAL["first"] = signal.SIGINT
+        return sample(self, t, *args, **kwargs)
+
+    monkeypatch.setattr(Recorder, "sample", sample_and_lose_an_interrupt)
+    case = load_case(write_case(tmp_path, duration=20.0))
+    res = run_case(case, tmp_path / "out", mode="inprocess", progress=False)
+    assert res.status == "interrupted" and "Ctrl-C" in res.message
+    assert 2.0 <= res.stopped_at < 3.0
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["status"] == "interrupted"
