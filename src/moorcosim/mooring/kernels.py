@@ -1114,18 +1114,16 @@ def advance_auto(dt, pos, vel, X, T, node, elem, params, istate, fstate, W3v, W1
 # checks the type of every argument on each call from Python (about 55 ns per array), and
 # the sixteen arrays of ``advance`` cost more than the whole step of a short line
 # (docs/mooring.md 10).
-PACKED = ("X", "T", "node", "elem", "params", "fstate", "W3", "W1", "Bm", "pf", "out",
-          "Tsave")
-"""The arrays of the float buffer, in order (``packed_offsets``)."""
 
 
 @njit(**JIT)
 def packed_offsets(nn):
-    """Where the arrays of a line of nn nodes start in its float buffer, in the order of
-    PACKED, and the buffer's length last. Shapes: X (5, nn, 3), T (ne,), node (nn, NODE.size),
-    elem (ne, ELEM.size), params (PA.size,), fstate (FS.size,), W3 (W3.size, nn, 3),
-    W1 (W1.size, nn), Bm (3, 3), pf (3,), out (OUT.size,), Tsave (ne,), ne = nn - 1. The int
-    buffer is [nn, istate (nn + ne + IS.size), isave (the same)]."""
+    """Where the arrays of a line of nn nodes start in its float buffer, in the order X, T,
+    node, elem, params, fstate, W3, W1, Bm, pf, out, Tsave, and the buffer's length last.
+    Shapes: X (5, nn, 3), T (ne,), node (nn, NODE.size), elem (ne, ELEM.size),
+    params (PA.size,), fstate (FS.size,), W3 (W3.size, nn, 3), W1 (W1.size, nn), Bm (3, 3),
+    pf (3,), out (OUT.size,), Tsave (ne,), ne = nn - 1. The int buffer is
+    [nn, istate (nn + ne + IS.size), isave (the same)]."""
     ne = nn - 1
     o_x = 0
     o_t = o_x + 15 * nn
